@@ -1,0 +1,47 @@
+"""The one numba decorator of the package, with a cache that cannot go stale.
+
+numba's on-disk cache checks only the timestamp of the file that defines a
+function, not of the files its callees come from: editing physics/tire.py would
+leave dopri.py's cached kernel running the old tire. So the cache lives in a
+folder named by a hash of every source file the kernels are built from; any
+edit lands in a fresh folder. This must run before any function is decorated.
+"""
+
+import hashlib
+import os
+from pathlib import Path
+
+import numba
+
+_PACKAGE = Path(__file__).resolve().parent.parent
+_SOURCES = sorted([*(_PACKAGE / "physics").glob("*.py"), *(_PACKAGE / "core").glob("*.py")])
+
+
+def _source_hash():
+    digest = hashlib.sha256(numba.__version__.encode())
+    for path in _SOURCES:
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cache_root():
+    """The folder that holds the kernels' numba cache.
+
+    ``SPINUP_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/spinup_cli`` (default
+    ``~/.cache/spinup_cli``).
+    """
+    explicit = os.environ.get("SPINUP_CACHE_DIR")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "spinup_cli"
+
+
+CACHE_DIR = cache_root() / f"numba-{_source_hash()}"
+numba.config.CACHE_DIR = str(CACHE_DIR)
+
+# error_model="numpy": a division by zero gives inf/NaN, which the integrator
+# reports as a failed point, instead of raising inside compiled code. No
+# fastmath: it would let the compiler assume NaN away and hide failures.
+jit = numba.njit(cache=True, error_model="numpy")

@@ -1,0 +1,61 @@
+"""The landing's right-hand side, assembled from the physics modules.
+
+State ``y = (z, ż, ω, z̃, V_N)``: strut compression [m], its rate [m/s], wheel
+speed [rad/s], LuGre bristle deflection [m], normalized wear [N s].
+"""
+
+from ..physics import friction, gear, tire, wear, wheel
+from ._jit import jit
+from .types import LOAD_GEAR, RADIUS_DYNAMIC
+
+STATE_SIZE = 5
+
+strut_force = jit(gear.strut_force)
+strut_acceleration = jit(gear.strut_acceleration)
+tire_load = jit(gear.tire_load)
+rolling_radius = jit(tire.rolling_radius)
+slip_velocity = jit(tire.slip_velocity)
+slip_ratio = jit(tire.slip_ratio)
+stribeck = jit(friction.stribeck)
+bristle_rate = jit(friction.bristle_rate)
+friction_coefficient = jit(friction.friction_coefficient)
+wheel_acceleration = jit(wheel.wheel_acceleration)
+wear_rate = jit(wear.wear_rate)
+
+
+@jit
+def contact(z, zdot, omega, bristle, speed, p):
+    """Everything at the contact patch for one state.
+
+    Returns ``(strut, load, radius, slip_vel, slip, bristle_rate, mu)`` in
+    [N, N, m, m/s, -, m/s, -]; p is a :class:`~.types.LandingModel`.
+    """
+    strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
+    if p.load_mode == LOAD_GEAR:
+        load = tire_load(strut, p.wheels)  # eq. 2
+    else:
+        load = p.static_load
+    if p.radius_mode == RADIUS_DYNAMIC:
+        radius = rolling_radius(load, p.tire_radius, p.tire_stiffness)  # eq. 8
+    else:
+        radius = p.static_radius
+    vr = slip_velocity(speed, radius, omega)  # eq. 10
+    g = stribeck(vr, p.mu_coulomb, p.mu_static, p.stribeck_velocity)  # eq. 13
+    dbristle = bristle_rate(vr, bristle, p.sigma0, g)  # eq. 14
+    mu = friction_coefficient(
+        bristle, dbristle, vr, p.sigma0, p.sigma1, p.sigma2, p.friction_limit
+    )  # eq. 15
+    return strut, load, radius, vr, slip_ratio(vr, speed), dbristle, mu
+
+
+@jit
+def rates(z, zdot, omega, bristle, speed, p):
+    """Time derivatives of the state: ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt)``."""
+    strut, load, radius, _, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
+    return (
+        zdot,
+        strut_acceleration(strut, p.mass, p.gravity),  # eq. 1
+        wheel_acceleration(mu * load, radius, p.inertia),  # eqs. 21-22
+        dbristle,
+        wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26
+    )

@@ -1,0 +1,75 @@
+"""Plain data passed into the compiled kernels (importable without numba).
+
+The kernels take their parameters as NamedTuples, never as module globals:
+numba freezes globals into its cache. A NamedTuple's field names are part of
+its numba type, so a change of layout is a new signature, never a stale one.
+"""
+
+from typing import NamedTuple
+
+# Model switches of MODEL.md, as the integers the kernels branch on.
+LOAD_GEAR, LOAD_STATIC = 0, 1
+RADIUS_DYNAMIC, RADIUS_STATIC = 0, 1
+METHOD_ADAPTIVE, METHOD_FIXED = 0, 1
+
+# Result codes of one landing: failures are data, not exceptions (diffrax).
+STATUS_OK = 0
+STATUS_MIN_STEP = 1
+STATUS_NONFINITE = 2
+STATUS_MESSAGES = {
+    STATUS_OK: "ok",
+    STATUS_MIN_STEP: "step size fell below min_step with the error still above tolerance",
+    STATUS_NONFINITE: "the state became non-finite (NaN or inf)",
+}
+
+# Columns of a recorded time history, in the order the kernel writes them.
+HISTORY_COLUMNS = (
+    "time",  # s
+    "vertical_load",  # N
+    "friction_force",  # N
+    "slip_ratio",  # -
+    "friction_coefficient",  # -
+    "wheel_speed",  # rad/s
+    "rolling_radius",  # m
+    "wear",  # N s
+    "strut_compression",  # m
+    "strut_velocity",  # m/s
+    "bristle_deflection",  # m
+)
+
+
+class LandingModel(NamedTuple):
+    """Physical parameters of one wheel's landing, SI units throughout."""
+
+    mass: float  # aircraft mass m [kg]
+    wheels: float  # main-gear wheels n [-]
+    gear_stiffness: float  # k [N/m], all struts together
+    gear_damping: float  # c [N s/m]
+    gravity: float  # g [m/s^2]
+    tire_radius: float  # unloaded radius R [m]
+    tire_stiffness: float  # vertical stiffness k_t [N/m]
+    inertia: float  # wheel inertia I [kg m^2]
+    sigma0: float  # LuGre stiffness [1/m]
+    sigma1: float  # LuGre damping [s/m]
+    sigma2: float  # LuGre viscous friction [s/m]
+    mu_coulomb: float  # [-]
+    mu_static: float  # [-]
+    stribeck_velocity: float  # [m/s]
+    friction_limit: float  # saturation of |μ| [-], inf for "none"
+    static_load: float  # m g / n [N]: the load of vertical_load = "static"
+    static_radius: float  # r_e under the static load [m]
+    load_mode: int  # LOAD_GEAR | LOAD_STATIC
+    radius_mode: int  # RADIUS_DYNAMIC | RADIUS_STATIC
+    wear_slip_mode: int  # index into physics.wear.WEAR_SLIP_MODES
+
+
+class SolverSettings(NamedTuple):
+    """Integrator settings: Dormand-Prince 5(4), adaptive or fixed step."""
+
+    method: int  # METHOD_ADAPTIVE | METHOD_FIXED
+    duration: float  # [s]
+    rtol: float  # [-]
+    atol: float  # [-]
+    min_step: float  # [s]
+    max_step: float  # [s]
+    step: float  # [s], the step of METHOD_FIXED

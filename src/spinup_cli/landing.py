@@ -1,0 +1,160 @@
+"""Solving landings: the one entry point above the compiled kernels.
+
+``solve_points`` integrates any set of grid points in compiled code and returns
+the sweep columns of INTERFACE.md; ``run_landing`` is one point, with its time
+history on request. Failures are data: a point that cannot be integrated gets
+a ``status`` message in its row, and nothing raises.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .core.types import HISTORY_COLUMNS, STATUS_MESSAGES
+from .parameters import derived_values, landing_model, solver_settings
+from .physics.tire import initial_wheel_speed
+from .physics.wear import wear_volume
+
+#: Sweep output columns and their units, in file order (INTERFACE.md).
+COLUMN_UNITS = {
+    "slip_ratio": "-",
+    "touchdown_speed": "m/s",
+    "sink_rate": "m/s",
+    "initial_wheel_speed": "rad/s",
+    "wear": "N s",
+    "wear_volume": "m^3",
+    "spinup_time": "s",
+    "peak_load": "N",
+    "peak_friction": "-",
+    "steps": "-",
+    "rejected_steps": "-",
+    "status": "-",
+}
+
+HISTORY_UNITS = {
+    "time": "s",
+    "vertical_load": "N",
+    "friction_force": "N",
+    "slip_ratio": "-",
+    "friction_coefficient": "-",
+    "wheel_speed": "rad/s",
+    "rolling_radius": "m",
+    "wear": "N s",
+    "strut_compression": "m",
+    "strut_velocity": "m/s",
+    "bristle_deflection": "m",
+}
+assert tuple(HISTORY_UNITS) == HISTORY_COLUMNS
+
+
+def output_columns(config):
+    """The sweep columns this config produces (wear_volume only with K and H)."""
+    has_volume = config.model.wear_coefficient is not None
+    return [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A config turned into what the kernels take, computed once per sweep."""
+
+    model: tuple  # core.types.LandingModel
+    solver: tuple  # core.types.SolverSettings
+    wear_coefficient: float | None
+    hardness: float | None
+
+    @classmethod
+    def from_config(cls, config):
+        return cls(
+            landing_model(config),
+            solver_settings(config),
+            config.model.wear_coefficient,
+            config.model.hardness,
+        )
+
+
+def solve_points(problem, slip_ratio, touchdown_speed, sink_rate):
+    """Integrate the landings given by three equal-length arrays of axis values.
+
+    Returns a dict of numpy arrays keyed by the sweep column names.
+    """
+    from .core.dopri import integrate_points  # compiled on first use
+
+    slip_ratio = np.ascontiguousarray(slip_ratio, dtype=np.float64)
+    touchdown_speed = np.ascontiguousarray(touchdown_speed, dtype=np.float64)
+    sink_rate = np.ascontiguousarray(sink_rate, dtype=np.float64)
+    omega0 = initial_wheel_speed(slip_ratio, touchdown_speed, problem.model.static_radius)
+    n = slip_ratio.shape[0]
+    real = np.empty((n, 4))
+    ints = np.empty((n, 3), dtype=np.int64)
+    integrate_points(problem.model, problem.solver, touchdown_speed, sink_rate, omega0, real, ints)
+    return _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints)
+
+
+def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints):
+    columns = {
+        "slip_ratio": slip_ratio,
+        "touchdown_speed": touchdown_speed,
+        "sink_rate": sink_rate,
+        "initial_wheel_speed": omega0,
+        "wear": real[:, 0].copy(),
+    }
+    if problem.wear_coefficient is not None:
+        columns["wear_volume"] = wear_volume(
+            real[:, 0], touchdown_speed, problem.wear_coefficient, problem.hardness
+        )
+    columns.update(
+        spinup_time=real[:, 1].copy(),
+        peak_load=real[:, 2].copy(),
+        peak_friction=real[:, 3].copy(),
+        steps=ints[:, 0].copy(),
+        rejected_steps=ints[:, 1].copy(),
+        status=np.array([STATUS_MESSAGES[int(code)] for code in ints[:, 2]], dtype=object),
+    )
+    return columns
+
+
+@dataclass(frozen=True)
+class LandingResult:
+    summary: dict  # sweep column name -> Python scalar
+    history: pd.DataFrame | None  # HISTORY_COLUMNS on the accepted steps
+    derived: dict  # parameters.derived_values of the config
+
+
+def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, history=False):
+    """One landing: the config's [landing] point unless values are given.
+
+    slip_ratio s0 [-], touchdown_speed [m/s], sink_rate [m/s]; history: also
+    return the time history of the accepted steps.
+    """
+    from .core.dopri import integrate_landing  # compiled on first use
+
+    point = config.landing.model_copy(
+        update={
+            k: v
+            for k, v in dict(
+                slip_ratio=slip_ratio, touchdown_speed=touchdown_speed, sink_rate=sink_rate
+            ).items()
+            if v is not None
+        }
+    )
+    problem = Problem.from_config(config)
+    omega0 = initial_wheel_speed(
+        point.slip_ratio, point.touchdown_speed, problem.model.static_radius
+    )
+    status, wear, spin, peak_load, peak_mu, steps, rejected, _, rows = integrate_landing(
+        problem.model, problem.solver, point.touchdown_speed, point.sink_rate, omega0, history
+    )
+    columns = _columns(
+        problem,
+        np.array([point.slip_ratio]),
+        np.array([point.touchdown_speed]),
+        np.array([point.sink_rate]),
+        np.array([omega0]),
+        np.array([[wear, spin, peak_load, peak_mu]]),
+        np.array([[steps, rejected, status]], dtype=np.int64),
+    )
+    summary = {name: values[0].item() if hasattr(values[0], "item") else values[0]
+               for name, values in columns.items()}
+    frame = pd.DataFrame(rows, columns=list(HISTORY_COLUMNS)) if history else None
+    return LandingResult(summary, frame, derived_values(config))

@@ -1,0 +1,33 @@
+"""Tire deflection, rolling radius and slip (MODEL.md eqs. 3-8, 10, 12)."""
+
+
+def rolling_radius(load, radius, vertical_stiffness):
+    """Effective rolling radius ``r_e = R - δ/3`` with ``δ = F_R / k_t`` [m].
+
+    The linear approximation of eq. 6 (Milwitzky et al. 1955), eqs. 3-8.
+    load [N], radius: unloaded tire radius [m], vertical_stiffness [N/m].
+    """
+    return radius - load / vertical_stiffness / 3.0
+
+
+def slip_velocity(speed, radius, wheel_speed):
+    """Slip velocity of the contact patch, eq. 10, ``v_r = v - r_e ω`` [m/s].
+
+    speed: horizontal touchdown speed [m/s]; radius: rolling radius [m];
+    wheel_speed [rad/s].
+    """
+    return speed - radius * wheel_speed
+
+
+def slip_ratio(slip_vel, speed):
+    """Slip ratio, eq. 12, ``λ = v_r / v`` [-]; 1 for a locked wheel."""
+    return slip_vel / speed
+
+
+def initial_wheel_speed(initial_slip, speed, static_radius):
+    """``ω(0) = (1 - s0) v / r_e,static`` [rad/s] (MODEL.md).
+
+    initial_slip s0 [-], speed [m/s], static_radius [m]. Works on scalars and
+    numpy arrays alike.
+    """
+    return (1.0 - initial_slip) * speed / static_radius

@@ -1,0 +1,21 @@
+"""Wheel inertia and spin-up (MODEL.md eqs. 16-22)."""
+
+
+def wheel_inertia(tire_mass, tire_radius, rim_mass, rim_radius):
+    """Moment of inertia of tire and rim [kg m^2], eqs. 16-20.
+
+    The tire is a thin ring, ``I_t = m_t R^2``; the rim half a ring and half a
+    flat disc of radius r_r, ``I_r = (m_r/2) r_r^2 + (m_r/2) r_r^2 / 2``.
+    Masses [kg], radii [m].
+    """
+    tire = tire_mass * tire_radius**2
+    rim = 0.5 * rim_mass * rim_radius**2 + 0.5 * rim_mass * rim_radius**2 / 2.0
+    return tire + rim
+
+
+def wheel_acceleration(friction_force, radius, inertia):
+    """``dω/dt = F_x r_e / I`` [rad/s^2], eqs. 21-22.
+
+    friction_force [N], radius: rolling radius [m], inertia [kg m^2].
+    """
+    return friction_force * radius / inertia
