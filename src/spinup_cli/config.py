@@ -204,8 +204,9 @@ class Config(_Table):
 
     @model_validator(mode="after")
     def _physically_possible(self):
-        load = gear.static_tire_load(self.aircraft.mass, self.aircraft.gravity,
-                                     self.aircraft.main_gear_wheels)
+        load = gear.static_tire_load(
+            self.aircraft.mass, self.aircraft.gravity, self.aircraft.main_gear_wheels
+        )
         radius = tire.rolling_radius(load, self.tire.radius, self.tire.vertical_stiffness)
         if radius <= 0:
             raise ValueError(

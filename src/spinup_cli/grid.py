@@ -41,5 +41,5 @@ class Grid:
         coords = np.unravel_index(index, self.shape)
         return tuple(
             np.asarray(getattr(self, name), dtype=np.float64)[c]
-            for name, c in zip(AXIS_NAMES, coords)
+            for name, c in zip(AXIS_NAMES, coords, strict=True)
         )

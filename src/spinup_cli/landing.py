@@ -9,9 +9,8 @@ a ``status`` message in its row, and nothing raises.
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
 
-from .core.types import HISTORY_COLUMNS, STATUS_MESSAGES
+from .core.types import HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
 from .parameters import derived_values, landing_model, solver_settings
 from .physics.tire import initial_wheel_speed
 from .physics.wear import wear_volume
@@ -92,6 +91,9 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate):
 
 
 def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints):
+    # A failed point keeps its row and its step counts, but no physical results
+    # that a reader could average by mistake.
+    real[ints[:, 2] != STATUS_OK] = np.nan
     columns = {
         "slip_ratio": slip_ratio,
         "touchdown_speed": touchdown_speed,
@@ -117,7 +119,7 @@ def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints
 @dataclass(frozen=True)
 class LandingResult:
     summary: dict  # sweep column name -> Python scalar
-    history: pd.DataFrame | None  # HISTORY_COLUMNS on the accepted steps
+    history: object  # pandas.DataFrame of HISTORY_COLUMNS on the accepted steps, or None
     derived: dict  # parameters.derived_values of the config
 
 
@@ -154,7 +156,13 @@ def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, h
         np.array([[wear, spin, peak_load, peak_mu]]),
         np.array([[steps, rejected, status]], dtype=np.int64),
     )
-    summary = {name: values[0].item() if hasattr(values[0], "item") else values[0]
-               for name, values in columns.items()}
-    frame = pd.DataFrame(rows, columns=list(HISTORY_COLUMNS)) if history else None
+    summary = {
+        name: values[0].item() if hasattr(values[0], "item") else values[0]
+        for name, values in columns.items()
+    }
+    frame = None
+    if history:
+        import pandas as pd
+
+        frame = pd.DataFrame(rows, columns=list(HISTORY_COLUMNS))
     return LandingResult(summary, frame, derived_values(config))

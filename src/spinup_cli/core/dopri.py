@@ -188,7 +188,9 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
     stage = np.empty(n)
     scale = np.empty(n)
     K = np.empty((7, n))
-    history = np.empty((int(min(s.duration / s.max_step, 1e6)) + 2 if record else 0, len(HISTORY_COLUMNS)))
+    history = np.empty(
+        (int(min(s.duration / s.max_step, 1e6)) + 2 if record else 0, len(HISTORY_COLUMNS))
+    )
     rows = 0
 
     t = 0.0
@@ -225,9 +227,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
             stage[i] = y[i] + h * (A41 * K[0, i] + A42 * K[1, i] + A43 * K[2, i])
         evaluate(stage, speed, p, K[3])
         for i in range(n):
-            stage[i] = y[i] + h * (
-                A51 * K[0, i] + A52 * K[1, i] + A53 * K[2, i] + A54 * K[3, i]
-            )
+            stage[i] = y[i] + h * (A51 * K[0, i] + A52 * K[1, i] + A53 * K[2, i] + A54 * K[3, i])
         evaluate(stage, speed, p, K[4])
         for i in range(n):
             stage[i] = y[i] + h * (
@@ -252,8 +252,12 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
         else:
             for i in range(n):
                 err_i = h * (
-                    E1 * K[0, i] + E3 * K[2, i] + E4 * K[3, i]
-                    + E5 * K[4, i] + E6 * K[5, i] + E7 * K[6, i]
+                    E1 * K[0, i]
+                    + E3 * K[2, i]
+                    + E4 * K[3, i]
+                    + E5 * K[4, i]
+                    + E6 * K[5, i]
+                    + E7 * K[6, i]
                 )
                 scale[i] = s.atol + s.rtol * max(abs(y[i]), abs(y_new[i]))
                 stage[i] = err_i

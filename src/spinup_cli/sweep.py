@@ -1,0 +1,275 @@
+"""Sweep orchestration: a grid cut into chunks, fanned out over processes.
+
+Chunk boundaries depend on the grid alone, so the results are the same to the
+bit for any number of workers and however a sweep was interrupted and resumed.
+Each chunk is one call into compiled code. Workers only compute; the parent
+checkpoints each finished chunk and assembles the file at the end, so data
+flows one way: grid -> workers -> checkpoints -> Parquet.
+"""
+
+import math
+import multiprocessing
+import os
+import signal
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import __version__
+from .grid import Grid
+from .landing import Problem, output_columns, solve_points
+from .progress import Silent
+from .storage import Checkpoints, assemble, file_metadata, read_metadata, schema, to_table
+
+MAX_CHUNK_POINTS = 4096
+MIN_CHUNK_POINTS = 16
+TARGET_CHUNKS = 256
+
+
+class SweepError(Exception):
+    """A sweep that cannot start as asked; nothing was run or written."""
+
+
+class SweepIncomplete(Exception):
+    """A sweep stopped part-way; its completed chunks are kept for --resume."""
+
+
+@dataclass(frozen=True)
+class ChunkPlan:
+    """Fixed-size chunks of grid indices, sized from the grid alone."""
+
+    points: int
+    chunk_points: int
+
+    @classmethod
+    def for_grid(cls, grid):
+        size = min(MAX_CHUNK_POINTS, max(MIN_CHUNK_POINTS, math.ceil(grid.size / TARGET_CHUNKS)))
+        return cls(grid.size, size)
+
+    @property
+    def count(self):
+        return math.ceil(self.points / self.chunk_points)
+
+    def bounds(self, chunk):
+        start = chunk * self.chunk_points
+        return start, min(start + self.chunk_points, self.points)
+
+
+@dataclass(frozen=True)
+class SweepReport:
+    points: int
+    failures: int
+    wall_time: float  # s
+    computed: int  # points integrated in this run (fewer after --resume)
+    output: Path | None
+
+    @property
+    def rate(self):
+        return self.computed / self.wall_time if self.wall_time > 0 else float("nan")
+
+
+# Worker side: the problem is sent once per process, then only chunk indices.
+_WORKER = {}
+
+
+def _init_worker(problem, grid, plan):
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
+    _WORKER.update(problem=problem, grid=grid, plan=plan)
+
+
+def _solve_chunk_in_worker(chunk):
+    return chunk, _solve_chunk(_WORKER["problem"], _WORKER["grid"], _WORKER["plan"], chunk)
+
+
+def _solve_chunk(problem, grid, plan, chunk):
+    return solve_points(problem, *grid.points(*plan.bounds(chunk)))
+
+
+def solve_chunks(problem, grid, plan, chunks, workers):
+    """Yield ``(chunk, columns)`` for each chunk, in completion order."""
+    chunks = list(chunks)
+    if not chunks:
+        return
+    # Compile (or load) the kernels once here, so that the cache on disk is
+    # complete before any worker starts: workers load it, none compiles.
+    first = _solve_chunk(problem, grid, plan, chunks[0])
+    yield chunks[0], first
+    rest = chunks[1:]
+    if workers == 1 or not rest:
+        for chunk in rest:
+            yield chunk, _solve_chunk(problem, grid, plan, chunk)
+        return
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=context,
+        initializer=_init_worker,
+        initargs=(problem, grid, plan),
+    )
+    pending = set()
+    queue = iter(rest)
+    try:
+        for chunk in queue:
+            pending.add(pool.submit(_solve_chunk_in_worker, chunk))
+            if len(pending) >= 2 * workers:
+                break
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                yield future.result()
+                nxt = next(queue, None)
+                if nxt is not None:
+                    pending.add(pool.submit(_solve_chunk_in_worker, nxt))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _failures(columns):
+    return int(sum(1 for s in columns["status"] if s != "ok"))
+
+
+def sweep(config, workers=2, progress=None):
+    """Run a config's grid in memory; return a pandas DataFrame in grid order.
+
+    config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
+    The same chunks and kernels as ``spinup sweep``, without a file.
+    """
+    import pandas as pd
+
+    if not hasattr(config, "resolved"):
+        from .config import load_config
+
+        config, _ = load_config(config)
+    progress = progress or Silent()
+    grid = Grid.from_config(config)
+    plan = ChunkPlan.for_grid(grid)
+    problem = Problem.from_config(config)
+    results = {}
+    for chunk, columns in solve_chunks(problem, grid, plan, range(plan.count), workers):
+        results[chunk] = columns
+        progress.update(len(columns["status"]))
+    progress.close()
+    names = output_columns(config)
+    frames = [pd.DataFrame({n: results[c][n] for n in names}) for c in range(plan.count)]
+    return pd.concat(frames, ignore_index=True)
+
+
+def _manifest(config, plan):
+    return {
+        "config_hash": config.digest(),
+        "points": plan.points,
+        "chunk_points": plan.chunk_points,
+        "version": __version__,
+    }
+
+
+def _prepare(config, output, plan, resume, force):
+    """Decide what may run; raise SweepError (nothing touched) if it may not."""
+    checkpoints = Checkpoints(output)
+    digest = config.digest()
+    if output.exists() and not force:
+        if not resume:
+            raise SweepError(
+                f"{output} exists; pass --force to replace it or --resume to finish it"
+            )
+        try:
+            finished_hash = read_metadata(output).get("config_hash")
+        except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
+            raise SweepError(f"{output} exists and is not a readable sweep file ({exc})") from None
+        if finished_hash != digest:
+            raise SweepError(
+                f"{output} holds a sweep of a different config; "
+                "pass --force to replace it, or another --output"
+            )
+        return checkpoints, None  # already complete
+    if checkpoints.exists() and not force:
+        if not resume:
+            raise SweepError(
+                f"{checkpoints.folder} holds an unfinished sweep; "
+                "pass --resume to continue it or --force to start over"
+            )
+        try:
+            manifest = checkpoints.read_manifest()
+        except (OSError, ValueError):
+            manifest = {}
+        if manifest != _manifest(config, plan):
+            raise SweepError(
+                f"{checkpoints.folder} holds an unfinished sweep of a different config "
+                f"(hash {manifest.get('config_hash', '?')[:12]}, this config "
+                f"{digest[:12]}); resume with the config it was started with, "
+                "or pass --force to start over"
+            )
+    parent = output.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SweepError(f"cannot create the output folder {parent}: {exc.strerror}") from None
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise SweepError(f"the output folder {parent} is not writable; choose another --output")
+    return checkpoints, checkpoints.done() if (
+        resume and checkpoints.exists() and not force
+    ) else set()
+
+
+def sweep_to_file(config, config_text, output, workers=2, resume=False, force=False, progress=None):
+    """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
+
+    Raises :class:`SweepError` before anything runs when the sweep may not
+    start, and :class:`SweepIncomplete` (checkpoints kept) when it stops early.
+    KeyboardInterrupt propagates, the checkpoints kept likewise.
+    """
+    started = time.monotonic()
+    output = Path(output)
+    grid = Grid.from_config(config)
+    plan = ChunkPlan.for_grid(grid)
+    checkpoints, done = _prepare(config, output, plan, resume, force)
+    progress = progress or Silent()
+    if done is None:
+        failures = int((_read_status(output) != "ok").sum())
+        return SweepReport(grid.size, failures, time.monotonic() - started, 0, output)
+    if force:
+        checkpoints.remove()
+    checkpoints.start(_manifest(config, plan))
+    problem = Problem.from_config(config)
+    table_schema = schema(output_columns(config))
+    for chunk in done:
+        progress.update(plan.bounds(chunk)[1] - plan.bounds(chunk)[0])
+    todo = [c for c in range(plan.count) if c not in done]
+    computed = 0
+    try:
+        for chunk, columns in solve_chunks(problem, grid, plan, todo, workers):
+            checkpoints.write_chunk(chunk, to_table(columns, table_schema))
+            computed += len(columns["status"])
+            progress.update(len(columns["status"]))
+    except Exception as exc:
+        from concurrent.futures.process import BrokenProcessPool
+
+        if isinstance(exc, BrokenProcessPool):
+            raise SweepIncomplete(
+                f"a worker process died; completed chunks are kept in {checkpoints.folder}: "
+                "rerun with --resume"
+            ) from None
+        raise
+    finally:
+        progress.close()
+
+    failures = 0
+    final_schema = table_schema.with_metadata(file_metadata(config, config_text))
+
+    def tables():
+        nonlocal failures
+        for chunk in range(plan.count):
+            table = checkpoints.read_chunk(chunk, table_schema)
+            failures += sum(1 for s in table.column("status").to_pylist() if s != "ok")
+            yield table.replace_schema_metadata(final_schema.metadata)
+
+    assemble(output, tables(), final_schema)
+    checkpoints.remove()
+    return SweepReport(grid.size, failures, time.monotonic() - started, computed, output)
+
+
+def _read_status(path):
+    import pyarrow.parquet as pq
+
+    return pq.read_table(path, columns=["status"]).column("status").to_numpy(zero_copy_only=False)

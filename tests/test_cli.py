@@ -1,0 +1,130 @@
+"""The command line: run, check, show, --version, and bad input (issues 2, 3)."""
+
+import json
+import math
+
+import pandas as pd
+import pytest
+from click.testing import CliRunner
+
+from spinup_cli import __version__
+from spinup_cli.cli import main
+
+
+def invoke(*args):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+def test_version():
+    result = invoke("--version")
+    assert result.exit_code == 0 and __version__ in result.output
+
+
+def test_run_json_is_keyed_by_sweep_columns():
+    result = invoke("run", "configs/baseline.toml", "--json", "--slip", "0.5")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["slip_ratio"] == 0.5 and data["status"] == "ok"
+    for key in (
+        "touchdown_speed",
+        "sink_rate",
+        "initial_wheel_speed",
+        "wear",
+        "spinup_time",
+        "peak_load",
+        "peak_friction",
+        "steps",
+        "rejected_steps",
+    ):
+        assert key in data
+    assert math.isclose(data["initial_wheel_speed"], 0.5 * 128.912, rel_tol=1e-4)
+
+
+@pytest.mark.parametrize("suffix", [".parquet", ".csv"])
+def test_run_writes_history(tmp_path, suffix):
+    out = tmp_path / f"history{suffix}"
+    result = invoke("run", "configs/baseline.toml", "--output", out)
+    assert result.exit_code == 0, result.output
+    frame = pd.read_parquet(out) if suffix == ".parquet" else pd.read_csv(out)
+    for column in (
+        "time",
+        "vertical_load",
+        "friction_force",
+        "slip_ratio",
+        "friction_coefficient",
+        "wheel_speed",
+        "rolling_radius",
+        "wear",
+    ):
+        assert column in frame.columns
+    assert frame["time"].iloc[0] == 0.0 and frame["time"].iloc[-1] == 2.0
+    assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_check_prints_derived_values_and_grid():
+    result = invoke("check", "configs/table3.toml")
+    assert result.exit_code == 0, result.output
+    assert "static_load = 181327 N" in result.output
+    assert "[grid] 77 points (11 slip_ratio x 7 touchdown_speed x 1 sink_rate)" in result.output
+
+
+BAD_CONFIGS = [
+    ("[aircraft]\nmas = 3.0\n", "aircraft.mas", ":2:"),
+    ("[aircraft]\nmass = -1.0\n", "aircraft.mass", ":2:"),
+    ("[aircraft]\nmass = 0\n", "aircraft.mass", ":2:"),
+    ('[aircraft]\nmass = "heavy"\n', "aircraft.mass", ":2:"),
+    ("[landing]\ntouchdown_speed = 0.0\n", "landing.touchdown_speed", ":2:"),
+    ("[landing]\nslip_ratio = 1.5\n", "landing.slip_ratio", ":2:"),
+    ("[landing]\nslip_ratio = -1.0\n", "landing.slip_ratio", ":2:"),
+    ("[solver]\nmin_step = 0.1\nmax_step = 0.01\n", "solver.min_step", ":2:"),
+    ("[solver]\nrtol = 0.0\n", "solver.rtol", ":2:"),
+    ("[solver]\natol = -1e-3\n", "solver.atol", ":2:"),
+    ('[solver]\nmethod = "rk4"\n', "solver.method", ":2:"),
+    ("[model]\nfriction_limit = 0\n", "model.friction_limit", ":2:"),
+    ('[model]\nwear_slip = "square"\n', "model.wear_slip", ":2:"),
+    ("[model]\nhardness = 3e6\n", "model.hardness", ":2:"),
+    ("[tires]\nradius = 0.6\n", "tires", ""),
+    ("[tire]\nvertical_stiffness = 1.0\n", "tire.vertical_stiffness", ":2:"),
+    ("[sweep]\nslip_ratio = []\n", "sweep.slip_ratio", ":2:"),
+    ("[sweep]\nslip_ratio = { start = 0, stop = 1 }\n", "sweep.slip_ratio", ":2:"),
+    ("[sweep]\nsink_rate = -2.0\n", "sweep.sink_rate", ":2:"),
+    ("[landing\nslip_ratio = 1\n", "not valid TOML", ""),
+]
+
+
+@pytest.mark.parametrize(("text", "key", "line"), BAD_CONFIGS)
+@pytest.mark.parametrize("command", ["run", "check", "sweep"])
+def test_bad_config_exits_2_naming_the_key(tmp_path, text, key, line, command):
+    config = tmp_path / "bad.toml"
+    out = tmp_path / "out.parquet"
+    config.write_text(text + f'[output]\npath = "{out}"\n' if "[landing\n" not in text else text)
+    extra = ["--output", out] if command in ("run", "sweep") else []
+    result = invoke(command, config, *extra)
+    assert result.exit_code == 2, result.output
+    assert key in result.output
+    assert f"{config}{line}" in result.output
+    assert not out.exists() and list(tmp_path.iterdir()) == [config]
+
+
+def test_missing_config_file(tmp_path):
+    result = invoke("check", tmp_path / "nope.toml")
+    assert result.exit_code == 2 and "nope.toml" in result.output
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--slip", "2"], "--slip"),
+        (["--speed", "-1"], "--speed"),
+        (["--output", "history.txt"], ".parquet or .csv"),
+        (["--output", "missing/dir/h.parquet"], "does not exist"),
+    ],
+)
+def test_run_bad_arguments(tmp_path, monkeypatch, args, message):
+    monkeypatch.chdir(tmp_path)
+    from spinup_cli.cli import Path
+
+    base = Path(__file__).resolve().parent.parent / "configs/baseline.toml"
+    result = invoke("run", base, *args)
+    assert result.exit_code == 2 and message in result.output
+    assert list(tmp_path.iterdir()) == []

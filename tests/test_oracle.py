@@ -1,0 +1,27 @@
+"""The project's solver against an independent DOP853 solution (issue 2)."""
+
+import math
+
+import pytest
+
+from spinup_cli.config import parse_config
+from spinup_cli.landing import run_landing
+
+from oracle import landing as oracle_landing
+
+TIGHT = "[solver]\nrtol = 1e-10\natol = 1e-10\nmax_step = 1e-4\n"
+
+
+@pytest.mark.parametrize("vertical_load", ["gear", "static"])
+@pytest.mark.parametrize("s0", [1.0, 0.5, 0.0])
+def test_agrees_with_dop853(s0, vertical_load):
+    config = parse_config(TIGHT + f'[model]\nvertical_load = "{vertical_load}"\n')
+    ours = run_landing(config, slip_ratio=s0).summary
+    assert ours["status"] == "ok"
+    ref = oracle_landing(s0, 75.6, 2.0, vertical_load=vertical_load)
+    for key in ("wear", "spinup_time", "peak_load", "peak_friction"):
+        assert math.isclose(ours[key], ref[key], rel_tol=1e-5, abs_tol=1e-9), (
+            key,
+            ours[key],
+            ref[key],
+        )
