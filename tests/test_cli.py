@@ -128,3 +128,22 @@ def test_run_bad_arguments(tmp_path, monkeypatch, args, message):
     result = invoke("run", base, *args)
     assert result.exit_code == 2 and message in result.output
     assert list(tmp_path.iterdir()) == []
+
+
+def test_show_pivots_a_sweep(tmp_path):
+    out = tmp_path / "t.parquet"
+    config = tmp_path / "t.toml"
+    config.write_text(
+        "[solver]\nmax_step = 2e-3\n[sweep]\nslip_ratio = [0.0, 0.5, 1.0]\n"
+        "touchdown_speed = [70.0, 80.0]\n"
+    )
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    result = invoke("show", out)
+    assert result.exit_code == 0, result.output
+    lines = result.output.splitlines()
+    assert lines[0] == "wear by slip_ratio (rows) and touchdown_speed (columns)"
+    frame = pd.read_parquet(out)
+    last = lines[-1].split()
+    assert float(last[0]) == 1.0
+    assert [float(x) for x in last[1:]] == [round(w) for w in frame.wear[-2:]]
+    assert invoke("show", out, "--values", "nope").exit_code == 2
