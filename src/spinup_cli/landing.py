@@ -72,12 +72,13 @@ class Problem:
         )
 
 
-def solve_points(problem, slip_ratio, touchdown_speed, sink_rate):
+def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
     """Integrate the landings given by three equal-length arrays of axis values.
 
+    width: lanes of the batched kernel (results do not depend on it).
     Returns a dict of numpy arrays keyed by the sweep column names.
     """
-    from .core.dopri import integrate_points  # compiled on first use
+    from .core.batch import DEFAULT_WIDTH, integrate_points  # compiled on first use
 
     slip_ratio = np.ascontiguousarray(slip_ratio, dtype=np.float64)
     touchdown_speed = np.ascontiguousarray(touchdown_speed, dtype=np.float64)
@@ -86,7 +87,17 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate):
     n = slip_ratio.shape[0]
     real = np.empty((n, 4))
     ints = np.empty((n, 3), dtype=np.int64)
-    integrate_points(problem.model, problem.solver, touchdown_speed, sink_rate, omega0, real, ints)
+    integrate_points(
+        problem.model,
+        (problem.solver,),
+        np.zeros(n, dtype=np.int64),  # every point uses the one solver setting
+        touchdown_speed,
+        sink_rate,
+        omega0,
+        real,
+        ints,
+        DEFAULT_WIDTH if width is None else int(width),
+    )
     return _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints)
 
 
@@ -144,9 +155,10 @@ def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, h
     omega0 = initial_wheel_speed(
         point.slip_ratio, point.touchdown_speed, problem.model.static_radius
     )
-    status, wear, spin, peak_load, peak_mu, steps, rejected, _, rows = integrate_landing(
+    stats, counts, rows, wear = integrate_landing(
         problem.model, problem.solver, point.touchdown_speed, point.sink_rate, omega0, history
     )
+    peak_load, peak_mu, spin = stats
     columns = _columns(
         problem,
         np.array([point.slip_ratio]),
@@ -154,7 +166,7 @@ def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, h
         np.array([point.sink_rate]),
         np.array([omega0]),
         np.array([[wear, spin, peak_load, peak_mu]]),
-        np.array([[steps, rejected, status]], dtype=np.int64),
+        counts.reshape(1, 3).copy(),
     )
     summary = {
         name: values[0].item() if hasattr(values[0], "item") else values[0]

@@ -14,7 +14,9 @@ from ._jit import jit
 from .rhs import STATE_SIZE, contact, rates
 from .types import HISTORY_COLUMNS, METHOD_FIXED, STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 
-# Dormand & Prince (1980), the tableau of scipy's RK45.
+# Dormand & Prince (1980), the tableau of scipy's RK45. Row s of STAGES holds
+# the weights a_sj of stage s; its last row is b, the 5th-order solution, whose
+# derivative is stage 7 (FSAL: the next step's first stage).
 C2, C3, C4, C5 = 1 / 5, 3 / 10, 4 / 5, 8 / 9
 A21 = 1 / 5
 A31, A32 = 3 / 40, 9 / 40
@@ -22,15 +24,20 @@ A41, A42, A43 = 44 / 45, -56 / 15, 32 / 9
 A51, A52, A53, A54 = 19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729
 A61, A62, A63, A64, A65 = 9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656
 B1, B3, B4, B5, B6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
-# Error weights: 5th- minus 4th-order solution, per stage (stage 7 is FSAL).
-E1, E3, E4, E5, E6, E7 = (
-    -71 / 57600,
-    71 / 16695,
-    -71 / 1920,
-    17253 / 339200,
-    -22 / 525,
-    1 / 40,
+STAGES = np.array(
+    [
+        [0, 0, 0, 0, 0, 0],
+        [A21, 0, 0, 0, 0, 0],
+        [A31, A32, 0, 0, 0, 0],
+        [A41, A42, A43, 0, 0, 0],
+        [A51, A52, A53, A54, 0, 0],
+        [A61, A62, A63, A64, A65, 0],
+        [B1, 0, B3, B4, B5, B6],
+    ]
 )
+SOLUTION = 6  # the row of STAGES that gives y_n+1
+# Error weights: 5th- minus 4th-order solution, per stage.
+ERROR = np.array([-71 / 57600, 0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40])
 # Shampine's (1986) 4th-order dense output: y(t + θh) = y + h Σ_s K_s Σ_j P[s,j] θ^(j+1).
 DENSE = np.array(
     [
@@ -68,6 +75,15 @@ SPINUP_SLIP = 0.01  # spin-up is the first time |λ| <= 0.01 (INTERFACE.md)
 LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
 
 
+# Outcomes of one attempted step.
+ACCEPT, REJECT, FAIL = 0, 1, 2
+
+# Per-landing accumulators, one small array each so that a batch keeps a row
+# per lane: STATS (floats) and COUNTS (integers).
+PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME = 0, 1, 2
+STEPS, REJECTED, STATUS = 0, 1, 2
+
+
 @jit
 def evaluate(y, speed, p, out):
     """Write the state derivatives at ``y`` into ``out``."""
@@ -94,6 +110,16 @@ def rms_norm(x, scale):
 
 
 @jit
+def stage_state(y, K, h, stage, out):
+    """``out = y + h Σ_j a_sj K_j``: the state at which stage ``stage`` is evaluated."""
+    for i in range(STATE_SIZE):
+        acc = 0.0
+        for j in range(stage):
+            acc += STAGES[stage, j] * K[j, i]
+        out[i] = y[i] + h * acc
+
+
+@jit
 def initial_step(y, f, speed, p, s, scratch, f1):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice)."""
     for i in range(STATE_SIZE):
@@ -102,13 +128,13 @@ def initial_step(y, f, speed, p, s, scratch, f1):
     d1 = rms_norm(f, scratch)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, s.duration)
-    scale = scratch.copy()
     for i in range(STATE_SIZE):
-        scratch[i] = y[i] + h0 * f[i]
-    evaluate(scratch, speed, p, f1)
+        f1[i] = y[i] + h0 * f[i]
+    evaluate(f1, speed, p, f1)
+    total = 0.0
     for i in range(STATE_SIZE):
-        scratch[i] = f1[i] - f[i]
-    d2 = rms_norm(scratch, scale) / h0
+        total += ((f1[i] - f[i]) / scratch[i]) ** 2
+    d2 = math.sqrt(total / STATE_SIZE) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -145,8 +171,95 @@ def locate_spinup(y, K, h, speed, p, scratch):
 
 
 @jit
+def observe(y, speed, p, stats):
+    """Fold the peaks of state ``y`` into ``stats``."""
+    load, mu = contact(y[0], y[1], y[2], y[3], speed, p)[1::5]
+    stats[PEAK_LOAD] = max(stats[PEAK_LOAD], load)
+    stats[PEAK_FRICTION] = max(stats[PEAK_FRICTION], abs(mu))
+
+
+@jit
+def begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch):
+    """Set up a landing at touchdown; return the first step [s]."""
+    for i in range(STATE_SIZE):
+        y[i] = 0.0
+    y[1] = sink_rate
+    y[2] = omega0
+    evaluate(y, speed, p, K[0])
+    stats[PEAK_LOAD] = -np.inf
+    stats[PEAK_FRICTION] = -np.inf
+    observe(y, speed, p, stats)
+    stats[SPINUP_TIME] = 0.0 if abs(slip_at(y, speed, p)) <= SPINUP_SLIP else np.nan
+    counts[STEPS] = 0
+    counts[REJECTED] = 0
+    counts[STATUS] = STATUS_OK
+    if s.method == METHOD_FIXED:
+        return s.step
+    h = initial_step(y, K[0], speed, p, s, scratch, K[1])
+    return min(max(h, s.min_step), s.max_step)
+
+
+@jit
+def attempt(y, y_new, K, h, speed, p, scratch):
+    """Stages 2-7 of one step from ``y`` with ``K[0]`` known; ``y_new`` is the result."""
+    for stage in range(1, SOLUTION):
+        stage_state(y, K, h, stage, scratch)
+        evaluate(scratch, speed, p, K[stage])
+    stage_state(y, K, h, SOLUTION, y_new)
+    evaluate(y_new, speed, p, K[SOLUTION])
+
+
+@jit
+def control(y, y_new, K, h, retried, s, counts, scratch):
+    """Judge an attempted step: ``(outcome, next step [s])``; marks failures in counts."""
+    finite = True
+    for i in range(STATE_SIZE):
+        if not (math.isfinite(y_new[i]) and math.isfinite(K[SOLUTION, i])):
+            finite = False
+    if s.method == METHOD_FIXED:
+        if finite:
+            return ACCEPT, h
+        counts[STATUS] = STATUS_NONFINITE
+        return FAIL, h
+    err = np.inf
+    if finite:
+        for i in range(STATE_SIZE):
+            acc = 0.0
+            for j in range(7):
+                acc += ERROR[j] * K[j, i]
+            scratch[i] = h * acc / (s.atol + s.rtol * max(abs(y[i]), abs(y_new[i])))
+        total = 0.0
+        for i in range(STATE_SIZE):
+            total += scratch[i] * scratch[i]
+        err = math.sqrt(total / STATE_SIZE)
+    if err <= 1.0:
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
+        if retried:
+            factor = min(1.0, factor)  # no growth straight after a rejection
+        return ACCEPT, min(h * factor, s.max_step)
+    counts[REJECTED] += 1
+    if h <= s.min_step:
+        counts[STATUS] = STATUS_MIN_STEP if finite else STATUS_NONFINITE
+        return FAIL, h
+    shrink = max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT) if finite else MIN_FACTOR
+    return REJECT, max(h * shrink, s.min_step)
+
+
+@jit
+def accept(y, y_new, K, t, h, speed, p, stats, counts, scratch):
+    """Take the step: spin-up on the dense output, peaks, FSAL; y becomes y_new."""
+    counts[STEPS] += 1
+    if np.isnan(stats[SPINUP_TIME]) and abs(slip_at(y_new, speed, p)) <= SPINUP_SLIP:
+        stats[SPINUP_TIME] = t + h * locate_spinup(y, K, h, speed, p, scratch)
+    for i in range(STATE_SIZE):
+        y[i] = y_new[i]
+        K[0, i] = K[SOLUTION, i]
+    observe(y, speed, p, stats)
+
+
+@jit
 def record_row(history, row, t, y, speed, p):
-    """Append the observables of state ``y`` at time ``t``; grows by doubling."""
+    """Write the observables of state ``y`` at time ``t``; grows by doubling."""
     if row >= history.shape[0]:
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
@@ -174,156 +287,43 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
     speed v [m/s]; sink_rate ż(0) [m/s]; omega0 ω(0) [rad/s]; record: keep the
     time history of the accepted steps.
 
-    Returns ``(status, wear [N s], spinup_time [s], peak_load [N],
-    peak_friction [-], steps, rejected_steps, t_end [s], history)``; history
-    has the columns of :data:`~.types.HISTORY_COLUMNS` (no rows unless record).
-    Peaks are taken over the accepted steps; the spin-up time is located on the
-    dense output, NaN if |λ| never falls to 0.01.
+    Returns ``(stats, counts, history)``: stats = (peak_load [N], peak_friction
+    [-], spinup_time [s]), counts = (steps, rejected_steps, status), history
+    with the columns of :data:`~.types.HISTORY_COLUMNS` (no rows unless
+    record). Peaks are over the accepted steps; the spin-up time is located on
+    the dense output, NaN if |λ| never falls to 0.01. The wear is ``y[4]``,
+    returned as the fourth element.
     """
-    n = STATE_SIZE
-    y = np.zeros(n)
-    y[1] = sink_rate
-    y[2] = omega0
-    y_new = np.empty(n)
-    stage = np.empty(n)
-    scale = np.empty(n)
-    K = np.empty((7, n))
-    history = np.empty(
-        (int(min(s.duration / s.max_step, 1e6)) + 2 if record else 0, len(HISTORY_COLUMNS))
-    )
+    y = np.empty(STATE_SIZE)
+    y_new = np.empty(STATE_SIZE)
+    scratch = np.empty(STATE_SIZE)
+    K = np.empty((7, STATE_SIZE))
+    stats = np.empty(3)
+    counts = np.zeros(3, dtype=np.int64)
+    capacity = int(min(s.duration / min(s.max_step, s.step), 1e6)) + 2 if record else 0
+    history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0
 
+    h = begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch)
     t = 0.0
-    evaluate(y, speed, p, K[0])
-    strut, load, radius, vr, slip, dbristle, mu = contact(y[0], y[1], y[2], y[3], speed, p)
-    peak_load = load
-    peak_friction = abs(mu)
-    spinup_time = 0.0 if abs(slip) <= SPINUP_SLIP else np.nan
     if record:
         history = record_row(history, rows, t, y, speed, p)
         rows += 1
-
-    fixed = s.method == METHOD_FIXED
-    if fixed:
-        h = s.step
-    else:
-        h = min(max(initial_step(y, K[0], speed, p, s, stage, K[1]), s.min_step), s.max_step)
-    steps = 0
-    rejected = 0
-    status = STATUS_OK
-    rejected_now = False
-
+    retried = False
     while t < s.duration:
         last = t + h >= s.duration
         if last:
             h = s.duration - t
-        for i in range(n):
-            stage[i] = y[i] + h * A21 * K[0, i]
-        evaluate(stage, speed, p, K[1])
-        for i in range(n):
-            stage[i] = y[i] + h * (A31 * K[0, i] + A32 * K[1, i])
-        evaluate(stage, speed, p, K[2])
-        for i in range(n):
-            stage[i] = y[i] + h * (A41 * K[0, i] + A42 * K[1, i] + A43 * K[2, i])
-        evaluate(stage, speed, p, K[3])
-        for i in range(n):
-            stage[i] = y[i] + h * (A51 * K[0, i] + A52 * K[1, i] + A53 * K[2, i] + A54 * K[3, i])
-        evaluate(stage, speed, p, K[4])
-        for i in range(n):
-            stage[i] = y[i] + h * (
-                A61 * K[0, i] + A62 * K[1, i] + A63 * K[2, i] + A64 * K[3, i] + A65 * K[4, i]
-            )
-        evaluate(stage, speed, p, K[5])
-        for i in range(n):
-            y_new[i] = y[i] + h * (
-                B1 * K[0, i] + B3 * K[2, i] + B4 * K[3, i] + B5 * K[4, i] + B6 * K[5, i]
-            )
-        evaluate(y_new, speed, p, K[6])  # FSAL: the next step's first stage
-
-        finite = True
-        for i in range(n):
-            if not (math.isfinite(y_new[i]) and math.isfinite(K[6, i])):
-                finite = False
-        if fixed:
-            if not finite:
-                status = STATUS_NONFINITE
-                break
-            factor = 1.0
-        else:
-            for i in range(n):
-                err_i = h * (
-                    E1 * K[0, i]
-                    + E3 * K[2, i]
-                    + E4 * K[3, i]
-                    + E5 * K[4, i]
-                    + E6 * K[5, i]
-                    + E7 * K[6, i]
-                )
-                scale[i] = s.atol + s.rtol * max(abs(y[i]), abs(y_new[i]))
-                stage[i] = err_i
-            err = rms_norm(stage, scale) if finite else np.inf
-            if not err <= 1.0:
-                # Rejected: shrink, and give up once the floor is reached.
-                rejected += 1
-                rejected_now = True
-                if h <= s.min_step:
-                    status = STATUS_MIN_STEP if finite else STATUS_NONFINITE
-                    break
-                shrink = MIN_FACTOR if not finite else max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
-                h = max(h * shrink, s.min_step)
-                continue
-            factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
-            if rejected_now:
-                factor = min(1.0, factor)
-            rejected_now = False
-
-        # Accepted.
-        steps += 1
-        slip_new = slip_at(y_new, speed, p)
-        if np.isnan(spinup_time) and abs(slip_new) <= SPINUP_SLIP:
-            spinup_time = t + h * locate_spinup(y, K, h, speed, p, stage)
-        t = s.duration if last else t + h
-        for i in range(n):
-            y[i] = y_new[i]
-            K[0, i] = K[6, i]
-        strut, load, radius, vr, slip, dbristle, mu = contact(y[0], y[1], y[2], y[3], speed, p)
-        peak_load = max(peak_load, load)
-        peak_friction = max(peak_friction, abs(mu))
-        if record:
-            history = record_row(history, rows, t, y, speed, p)
-            rows += 1
-        if not fixed:
-            h = min(h * factor, s.max_step)
-
-    return (
-        status,
-        y[4],
-        spinup_time,
-        peak_load,
-        peak_friction,
-        steps,
-        rejected,
-        t,
-        history[:rows],
-    )
-
-
-@jit
-def integrate_points(p, s, speeds, sink_rates, omega0s, real_out, int_out):
-    """Integrate many landings in compiled code (no Python call per landing).
-
-    speeds, sink_rates, omega0s: 1-D arrays of equal length n. Writes
-    ``real_out[:, :4] = wear, spinup_time, peak_load, peak_friction`` and
-    ``int_out[:, :3] = steps, rejected_steps, status``.
-    """
-    for k in range(speeds.shape[0]):
-        status, wear, spin, pl, pf, steps, rej, _, _ = integrate_landing(
-            p, s, speeds[k], sink_rates[k], omega0s[k], False
-        )
-        real_out[k, 0] = wear
-        real_out[k, 1] = spin
-        real_out[k, 2] = pl
-        real_out[k, 3] = pf
-        int_out[k, 0] = steps
-        int_out[k, 1] = rej
-        int_out[k, 2] = status
+        attempt(y, y_new, K, h, speed, p, scratch)
+        outcome, h_next = control(y, y_new, K, h, retried, s, counts, scratch)
+        if outcome == FAIL:
+            break
+        retried = outcome == REJECT
+        if outcome == ACCEPT:
+            accept(y, y_new, K, t, h, speed, p, stats, counts, scratch)
+            t = s.duration if last else t + h
+            if record:
+                history = record_row(history, rows, t, y, speed, p)
+                rows += 1
+        h = h_next
+    return stats, counts, history[:rows], y[4]

@@ -1,0 +1,64 @@
+"""The batched kernel against the one-landing kernel (issue 5)."""
+
+import numpy as np
+import pytest
+
+from spinup_cli.config import parse_config
+from spinup_cli.core.batch import integrate_points
+from spinup_cli.core.dopri import integrate_landing
+from spinup_cli.core.types import STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
+from spinup_cli.grid import Grid
+from spinup_cli.landing import Problem, solve_points
+from spinup_cli.parameters import landing_model, solver_settings
+
+SOLVERS = [
+    "",  # the paper's adaptive settings
+    '[solver]\nmethod = "fixed"\nstep = 5e-4\n',
+    "[solver]\nrtol = 1e-9\natol = 1e-9\nmax_step = 1e-2\n",
+    "[solver]\nrtol = 1e-5\natol = 1e-5\nmax_step = 0.5\nduration = 0.3\n",  # finishes early
+    "[solver]\nrtol = 1e-14\natol = 1e-14\nmin_step = 1e-3\n",  # fails at once
+    '[solver]\nmethod = "fixed"\nstep = 0.05\n',  # runs away: non-finite
+]
+
+
+def single(p, s, speed, sink, omega0):
+    stats, counts, _, wear = integrate_landing(p, s, speed, sink, omega0, False)
+    return np.array([wear, stats[2], stats[0], stats[1]]), counts
+
+
+@pytest.mark.parametrize("width", [1, 3, 8, 64])
+def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
+    p = landing_model(parse_config('[model]\nfriction_limit = "none"\n'))
+    solvers = tuple(solver_settings(parse_config(text)) for text in SOLVERS)
+    rng = np.random.default_rng(7)
+    n = 60
+    which = rng.integers(0, len(solvers), n)
+    speeds = rng.uniform(60, 100, n)
+    sinks = rng.uniform(0.5, 3.0, n)
+    omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
+    real = np.empty((n, 4))
+    ints = np.empty((n, 3), dtype=np.int64)
+    integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width)
+    statuses = set()
+    steps = set()
+    for k in range(n):
+        ref_real, ref_counts = single(p, solvers[which[k]], speeds[k], sinks[k], omega0s[k])
+        assert np.array_equal(real[k], ref_real, equal_nan=True), k
+        assert np.array_equal(ints[k], ref_counts), k
+        statuses.add(int(ints[k, 2]))
+        steps.add(int(ints[k, 0]))
+    # The grid did mix what it should: successes, both failures, varied step counts.
+    assert statuses == {STATUS_OK, STATUS_MIN_STEP, STATUS_NONFINITE}
+    assert len(steps) > 10
+
+
+def test_sweep_output_does_not_depend_on_width():
+    config = parse_config(
+        "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 7 }\n"
+        "sink_rate = [1.0, 2.0, 3.0]\ntouchdown_speed = [70.0, 90.0]\n"
+    )
+    problem, grid = Problem.from_config(config), Grid.from_config(config)
+    results = [solve_points(problem, *grid.points(), width=w) for w in (1, 2, 5, 16, 100)]
+    for other in results[1:]:
+        for name, column in results[0].items():
+            assert np.array_equal(column, other[name]), name
