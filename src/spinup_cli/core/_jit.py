@@ -45,3 +45,6 @@ numba.config.CACHE_DIR = str(CACHE_DIR)
 # reports as a failed point, instead of raising inside compiled code. No
 # fastmath: it would let the compiler assume NaN away and hide failures.
 jit = numba.njit(cache=True, error_model="numpy")
+# Helpers of the step loop are inlined into their callers in numba's own IR, so
+# that the array views passed between them cost no reference counting.
+inline = numba.njit(cache=True, error_model="numpy", inline="always")

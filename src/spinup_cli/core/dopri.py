@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from ._jit import jit
+from ._jit import inline, jit
 from .rhs import STATE_SIZE, contact, rates
 from .types import HISTORY_COLUMNS, METHOD_FIXED, STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 
@@ -84,7 +84,7 @@ PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME = 0, 1, 2
 STEPS, REJECTED, STATUS = 0, 1, 2
 
 
-@jit
+@inline
 def evaluate(y, speed, p, out):
     """Write the state derivatives at ``y`` into ``out``."""
     d0, d1, d2, d3, d4 = rates(y[0], y[1], y[2], y[3], speed, p)
@@ -95,13 +95,13 @@ def evaluate(y, speed, p, out):
     out[4] = d4
 
 
-@jit
+@inline
 def slip_at(y, speed, p):
     """Slip ratio λ [-] of state ``y``."""
     return contact(y[0], y[1], y[2], y[3], speed, p)[4]
 
 
-@jit
+@inline
 def rms_norm(x, scale):
     total = 0.0
     for i in range(STATE_SIZE):
@@ -109,7 +109,7 @@ def rms_norm(x, scale):
     return math.sqrt(total / STATE_SIZE)
 
 
-@jit
+@inline
 def stage_state(y, K, h, stage, out):
     """``out = y + h Σ_j a_sj K_j``: the state at which stage ``stage`` is evaluated."""
     for i in range(STATE_SIZE):
@@ -119,7 +119,7 @@ def stage_state(y, K, h, stage, out):
         out[i] = y[i] + h * acc
 
 
-@jit
+@inline
 def initial_step(y, f, speed, p, s, scratch, f1):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice)."""
     for i in range(STATE_SIZE):
@@ -142,7 +142,7 @@ def initial_step(y, f, speed, p, s, scratch, f1):
     return min(100 * h0, h1, s.duration)
 
 
-@jit
+@inline
 def dense_state(y, K, h, theta, out):
     """State at ``t + θh`` inside the last step, from Shampine's interpolant."""
     t2 = theta * theta
@@ -156,7 +156,7 @@ def dense_state(y, K, h, theta, out):
         out[i] = y[i] + h * acc
 
 
-@jit
+@inline
 def locate_spinup(y, K, h, speed, p, scratch):
     """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection)."""
     lo, hi = 0.0, 1.0
@@ -170,7 +170,7 @@ def locate_spinup(y, K, h, speed, p, scratch):
     return hi
 
 
-@jit
+@inline
 def observe(y, speed, p, stats):
     """Fold the peaks of state ``y`` into ``stats``."""
     load, mu = contact(y[0], y[1], y[2], y[3], speed, p)[1::5]
@@ -178,7 +178,7 @@ def observe(y, speed, p, stats):
     stats[PEAK_FRICTION] = max(stats[PEAK_FRICTION], abs(mu))
 
 
-@jit
+@inline
 def begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch):
     """Set up a landing at touchdown; return the first step [s]."""
     for i in range(STATE_SIZE):
@@ -199,7 +199,7 @@ def begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch):
     return min(max(h, s.min_step), s.max_step)
 
 
-@jit
+@inline
 def attempt(y, y_new, K, h, speed, p, scratch):
     """Stages 2-7 of one step from ``y`` with ``K[0]`` known; ``y_new`` is the result."""
     for stage in range(1, SOLUTION):
@@ -209,7 +209,7 @@ def attempt(y, y_new, K, h, speed, p, scratch):
     evaluate(y_new, speed, p, K[SOLUTION])
 
 
-@jit
+@inline
 def control(y, y_new, K, h, retried, s, counts, scratch):
     """Judge an attempted step: ``(outcome, next step [s])``; marks failures in counts."""
     finite = True
@@ -245,7 +245,7 @@ def control(y, y_new, K, h, retried, s, counts, scratch):
     return REJECT, max(h * shrink, s.min_step)
 
 
-@jit
+@inline
 def accept(y, y_new, K, t, h, speed, p, stats, counts, scratch):
     """Take the step: spin-up on the dense output, peaks, FSAL; y becomes y_new."""
     counts[STEPS] += 1
@@ -257,7 +257,7 @@ def accept(y, y_new, K, t, h, speed, p, stats, counts, scratch):
     observe(y, speed, p, stats)
 
 
-@jit
+@inline
 def record_row(history, row, t, y, speed, p):
     """Write the observables of state ``y`` at time ``t``; grows by doubling."""
     if row >= history.shape[0]:

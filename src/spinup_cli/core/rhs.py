@@ -5,25 +5,25 @@ speed [rad/s], LuGre bristle deflection [m], normalized wear [N s].
 """
 
 from ..physics import friction, gear, tire, wear, wheel
-from ._jit import jit
+from ._jit import inline
 from .types import LOAD_GEAR, RADIUS_DYNAMIC
 
 STATE_SIZE = 5
 
-strut_force = jit(gear.strut_force)
-strut_acceleration = jit(gear.strut_acceleration)
-tire_load = jit(gear.tire_load)
-rolling_radius = jit(tire.rolling_radius)
-slip_velocity = jit(tire.slip_velocity)
-slip_ratio = jit(tire.slip_ratio)
-stribeck = jit(friction.stribeck)
-bristle_rate = jit(friction.bristle_rate)
-friction_coefficient = jit(friction.friction_coefficient)
-wheel_acceleration = jit(wheel.wheel_acceleration)
-wear_rate = jit(wear.wear_rate)
+strut_force = inline(gear.strut_force)
+strut_acceleration = inline(gear.strut_acceleration)
+tire_load = inline(gear.tire_load)
+rolling_radius = inline(tire.rolling_radius)
+slip_velocity = inline(tire.slip_velocity)
+slip_ratio = inline(tire.slip_ratio)
+stribeck = inline(friction.stribeck)
+bristle_rate = inline(friction.bristle_rate)
+friction_coefficient = inline(friction.friction_coefficient)
+wheel_acceleration = inline(wheel.wheel_acceleration)
+wear_rate = inline(wear.wear_rate)
 
 
-@jit
+@inline
 def contact(z, zdot, omega, bristle, speed, p):
     """Everything at the contact patch for one state.
 
@@ -48,7 +48,7 @@ def contact(z, zdot, omega, bristle, speed, p):
     return strut, load, radius, vr, slip_ratio(vr, speed), dbristle, mu
 
 
-@jit
+@inline
 def rates(z, zdot, omega, bristle, speed, p):
     """Time derivatives of the state: ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt)``."""
     strut, load, radius, _, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
