@@ -19,8 +19,9 @@ $(STAMP): pyproject.toml
 	touch $@
 
 ## run: the paper's baseline landing (static wheel, 75.6 m/s, 2 m/s), then its Table 3 grid
-run: $(STAMP)
+run: $(STAMP) results/table3.parquet
 	$(BIN)/spinup run configs/baseline.toml
+	$(BIN)/spinup show results/table3.parquet
 
 ## test: lint and the test suite
 test: $(STAMP) lint
@@ -36,3 +37,13 @@ format: $(STAMP)
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .ruff_cache
+
+# ---- results: each output depends on its config and the code that makes it
+SOURCES := $(shell find src -name '*.py')
+
+results/table3.parquet: configs/table3.toml $(SOURCES) | $(STAMP)
+	$(BIN)/spinup sweep $< --output $@ --force
+
+.PHONY: table3
+table3: results/table3.parquet
+	$(BIN)/spinup show $<
