@@ -54,28 +54,31 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     retried = np.zeros(lanes, dtype=np.bool_)
     point = np.full(lanes, -1, dtype=np.int64)
 
-    s = solvers[0]  # rebound per lane below
     queued = 0
-    for lane in range(lanes):
-        if queued < n:
-            point[lane] = queued
-            s = solvers[solver_of[queued]]
-            h[lane] = begin(
-                y[lane],
-                K[lane],
-                speeds[queued],
-                sink_rates[queued],
-                omega0s[queued],
-                p,
-                s,
-                stats[lane],
-                counts[lane],
-                scratch[lane],
-            )
-            queued += 1
-    active = min(lanes, n)
-
-    while active > 0:
+    active = 0
+    while True:
+        # Refill: every idle lane takes the next landing in line.
+        for lane in range(lanes):
+            if point[lane] < 0 and queued < n:
+                point[lane] = queued
+                t[lane] = 0.0
+                retried[lane] = False
+                h[lane] = begin(
+                    y[lane],
+                    K[lane],
+                    speeds[queued],
+                    sink_rates[queued],
+                    omega0s[queued],
+                    p,
+                    solvers[solver_of[queued]],
+                    stats[lane],
+                    counts[lane],
+                    scratch[lane],
+                )
+                queued += 1
+                active += 1
+        if active == 0:
+            break
         for lane in range(lanes):
             if point[lane] >= 0:
                 duration = solvers[solver_of[point[lane]]].duration
@@ -131,24 +134,5 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                 int_out[k, 0] = counts[lane, 0]
                 int_out[k, 1] = counts[lane, 1]
                 int_out[k, 2] = counts[lane, STATUS]
-                if queued < n:
-                    point[lane] = queued
-                    s = solvers[solver_of[queued]]
-                    t[lane] = 0.0
-                    retried[lane] = False
-                    h[lane] = begin(
-                        y[lane],
-                        K[lane],
-                        speeds[queued],
-                        sink_rates[queued],
-                        omega0s[queued],
-                        p,
-                        s,
-                        stats[lane],
-                        counts[lane],
-                        scratch[lane],
-                    )
-                    queued += 1
-                else:
-                    point[lane] = -1
-                    active -= 1
+                point[lane] = -1
+                active -= 1
