@@ -194,7 +194,12 @@ def sweep(config_path, output, workers, resume, force, quiet):
     from .sweep import SweepError, SweepIncomplete, sweep_to_file
 
     progress = meter(Grid.from_config(config).size, quiet=quiet)
-    previous = signal.signal(signal.SIGTERM, _terminate_as_interrupt)
+    # Both signals stop the sweep the same way, whatever the caller left them
+    # as (a background job of a non-interactive shell starts with SIGINT ignored).
+    previous = {
+        signum: signal.signal(signum, _terminate_as_interrupt)
+        for signum in (signal.SIGINT, signal.SIGTERM)
+    }
     try:
         report = sweep_to_file(config, text, output, workers, resume, force, progress)
     except SweepError as exc:
@@ -209,7 +214,8 @@ def sweep(config_path, output, workers, resume, force, quiet):
         )
         sys.exit(EXIT_INTERRUPTED)
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
     if not quiet:
         click.echo(
             f"spinup: {report.points} points, {report.failures} failed, "
