@@ -94,7 +94,7 @@ def _format_value(name, value):
 )
 def run(config_path, slip, speed, sink, as_json, output):
     """Run one landing and print its summary."""
-    from .config import ConfigError, check_axis_value
+    from .config import check_axis_value
 
     config, _ = _load(config_path)
     for option, axis, value in (
@@ -111,10 +111,7 @@ def run(config_path, slip, speed, sink, as_json, output):
         output = _writable_target(output, "--output", (".parquet", ".csv"))
     from .landing import run_landing
 
-    try:
-        result = run_landing(config, slip, speed, sink, history=output is not None)
-    except ConfigError as exc:  # pragma: no cover - validated above
-        raise BadInput(str(exc)) from None
+    result = run_landing(config, slip, speed, sink, history=output is not None)
     if output is not None:
         from .storage import write_history
 

@@ -125,10 +125,6 @@ def solve_chunks(problem, grid, plan, chunks, workers):
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _failures(columns):
-    return int(sum(1 for s in columns["status"] if s != "ok"))
-
-
 def sweep(config, workers=2, progress=None):
     """Run a config's grid in memory; return a pandas DataFrame in grid order.
 

@@ -14,10 +14,10 @@ from ._jit import inline, jit
 from .rhs import STATE_SIZE, contact, rates
 from .types import HISTORY_COLUMNS, METHOD_FIXED, STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 
-# Dormand & Prince (1980), the tableau of scipy's RK45. Row s of STAGES holds
+# Dormand & Prince (1980), the tableau of scipy's RK45 (its nodes c_s are not
+# needed: the landing's right-hand side does not depend on time). Row s of STAGES holds
 # the weights a_sj of stage s; its last row is b, the 5th-order solution, whose
 # derivative is stage 7 (FSAL: the next step's first stage).
-C2, C3, C4, C5 = 1 / 5, 3 / 10, 4 / 5, 8 / 9
 A21 = 1 / 5
 A31, A32 = 3 / 40, 9 / 40
 A41, A42, A43 = 44 / 45, -56 / 15, 32 / 9
