@@ -8,7 +8,7 @@ from spinup_cli.parameters import derived_values, landing_model
 from oracle import inertia, static_radius
 
 
-def test_baseline_derived_values(tmp_path):
+def test_baseline_derived_values():
     config, _ = load_config("configs/baseline.toml")
     d = derived_values(config)
     assert round(d["static_load"] / 1e3, 2) == 181.33  # kN per tire

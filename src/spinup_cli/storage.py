@@ -9,9 +9,11 @@ renamed, so a kill leaves only whole files) until the final file is written.
 import json
 import os
 import shutil
+from contextlib import contextmanager
 from pathlib import Path
 
 import pyarrow as pa
+import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from . import __version__
@@ -22,7 +24,27 @@ INT_COLUMNS = {"steps", "rejected_steps"}
 STRING_COLUMNS = {"status"}
 
 
-def schema(columns, metadata=None):
+@contextmanager
+def atomic_path(path):
+    """Yield a temporary name beside ``path``; rename it into place on success.
+
+    A reader never sees a half-written file, and a failure leaves nothing.
+    """
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def count_failures(table):
+    """Rows of a sweep table whose status is not "ok"."""
+    return int(pc.sum(pc.not_equal(table.column("status"), "ok")).as_py() or 0)
+
+
+def schema(columns):
     """Arrow schema of the sweep columns, each field carrying its unit."""
     fields = []
     for name in columns:
@@ -32,7 +54,7 @@ def schema(columns, metadata=None):
             else (pa.int64() if name in INT_COLUMNS else pa.float64())
         )
         fields.append(pa.field(name, kind, metadata={"unit": COLUMN_UNITS[name]}))
-    return pa.schema(fields, metadata=metadata)
+    return pa.schema(fields)
 
 
 def file_metadata(config, config_text):
@@ -83,7 +105,8 @@ class Checkpoints:
 
     def start(self, manifest):
         self.folder.mkdir(parents=True, exist_ok=True)
-        _atomic_write_bytes(self.manifest, json.dumps(manifest, indent=1).encode())
+        with atomic_path(self.manifest) as tmp:
+            tmp.write_text(json.dumps(manifest, indent=1))
 
     def chunk_path(self, chunk):
         return self.folder / f"chunk-{chunk:08d}.parquet"
@@ -93,10 +116,8 @@ class Checkpoints:
         return {int(p.stem.split("-")[1]) for p in self.folder.glob("chunk-*.parquet")}
 
     def write_chunk(self, chunk, table):
-        path = self.chunk_path(chunk)
-        tmp = path.with_suffix(".tmp")
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
+        with atomic_path(self.chunk_path(chunk)) as tmp:
+            pq.write_table(table, tmp)
 
     def read_chunk(self, chunk, table_schema):
         return pq.read_table(self.chunk_path(chunk), schema=table_schema)
@@ -105,34 +126,17 @@ class Checkpoints:
         shutil.rmtree(self.folder, ignore_errors=True)
 
 
-def _atomic_write_bytes(path, data):
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(data)
-    os.replace(tmp, path)
-
-
 def assemble(output, tables, table_schema):
     """Stream tables (one row group each) into ``output``, atomically."""
-    output = Path(output)
-    tmp = output.with_name(output.name + ".tmp")
-    try:
-        with pq.ParquetWriter(tmp, table_schema) as writer:
-            for table in tables:
-                writer.write_table(table, row_group_size=max(table.num_rows, 1))
-        os.replace(tmp, output)
-    finally:
-        tmp.unlink(missing_ok=True)
+    with atomic_path(output) as tmp, pq.ParquetWriter(tmp, table_schema) as writer:
+        for table in tables:
+            writer.write_table(table, row_group_size=max(table.num_rows, 1))
 
 
 def write_history(frame, path):
     """A landing's time history, as Parquet or CSV by the file's suffix."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        if path.suffix.lower() == ".csv":
+    with atomic_path(path) as tmp:
+        if Path(path).suffix.lower() == ".csv":
             frame.to_csv(tmp, index=False)
         else:
             frame.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)

@@ -13,14 +13,25 @@ import os
 import signal
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
+
+import pyarrow.parquet as pq
 
 from . import __version__
 from .grid import Grid
 from .landing import Problem, output_columns, solve_points
 from .progress import Silent
-from .storage import Checkpoints, assemble, file_metadata, read_metadata, schema, to_table
+from .storage import (
+    Checkpoints,
+    assemble,
+    count_failures,
+    file_metadata,
+    read_metadata,
+    schema,
+    to_table,
+)
 
 MAX_CHUNK_POINTS = 4096
 MIN_CHUNK_POINTS = 16
@@ -54,6 +65,10 @@ class ChunkPlan:
     def bounds(self, chunk):
         start = chunk * self.chunk_points
         return start, min(start + self.chunk_points, self.points)
+
+    def size(self, chunk):
+        start, stop = self.bounds(chunk)
+        return stop - start
 
 
 @dataclass(frozen=True)
@@ -161,7 +176,11 @@ def _manifest(config, plan):
 
 
 def _prepare(config, output, plan, resume, force):
-    """Decide what may run; raise SweepError (nothing touched) if it may not."""
+    """Decide what may run; raise SweepError (nothing touched) if it may not.
+
+    Returns the checkpoints and the chunks already done, or None for those
+    when the output is already complete. With ``force``, old checkpoints go.
+    """
     checkpoints = Checkpoints(output)
     digest = config.digest()
     if output.exists() and not force:
@@ -203,9 +222,9 @@ def _prepare(config, output, plan, resume, force):
         raise SweepError(f"cannot create the output folder {parent}: {exc.strerror}") from None
     if not os.access(parent, os.W_OK | os.X_OK):
         raise SweepError(f"the output folder {parent} is not writable; choose another --output")
-    return checkpoints, checkpoints.done() if (
-        resume and checkpoints.exists() and not force
-    ) else set()
+    if force:
+        checkpoints.remove()
+    return checkpoints, checkpoints.done() if checkpoints.exists() else set()
 
 
 def sweep_to_file(config, config_text, output, workers=2, resume=False, force=False, progress=None):
@@ -222,15 +241,13 @@ def sweep_to_file(config, config_text, output, workers=2, resume=False, force=Fa
     checkpoints, done = _prepare(config, output, plan, resume, force)
     progress = progress or Silent()
     if done is None:
-        failures = int((_read_status(output) != "ok").sum())
+        failures = count_failures(pq.read_table(output, columns=["status"]))
         return SweepReport(grid.size, failures, time.monotonic() - started, 0, output)
-    if force:
-        checkpoints.remove()
     checkpoints.start(_manifest(config, plan))
     problem = Problem.from_config(config)
     table_schema = schema(output_columns(config))
     for chunk in done:
-        progress.update(plan.bounds(chunk)[1] - plan.bounds(chunk)[0])
+        progress.update(plan.size(chunk))
     todo = [c for c in range(plan.count) if c not in done]
     computed = 0
     try:
@@ -238,15 +255,11 @@ def sweep_to_file(config, config_text, output, workers=2, resume=False, force=Fa
             checkpoints.write_chunk(chunk, to_table(columns, table_schema))
             computed += len(columns["status"])
             progress.update(len(columns["status"]))
-    except Exception as exc:
-        from concurrent.futures.process import BrokenProcessPool
-
-        if isinstance(exc, BrokenProcessPool):
-            raise SweepIncomplete(
-                f"a worker process died; completed chunks are kept in {checkpoints.folder}: "
-                "rerun with --resume"
-            ) from None
-        raise
+    except BrokenProcessPool:
+        raise SweepIncomplete(
+            f"a worker process died; completed chunks are kept in {checkpoints.folder}: "
+            "rerun with --resume"
+        ) from None
     finally:
         progress.close()
 
@@ -257,15 +270,9 @@ def sweep_to_file(config, config_text, output, workers=2, resume=False, force=Fa
         nonlocal failures
         for chunk in range(plan.count):
             table = checkpoints.read_chunk(chunk, table_schema)
-            failures += sum(1 for s in table.column("status").to_pylist() if s != "ok")
+            failures += count_failures(table)
             yield table.replace_schema_metadata(final_schema.metadata)
 
     assemble(output, tables(), final_schema)
     checkpoints.remove()
     return SweepReport(grid.size, failures, time.monotonic() - started, computed, output)
-
-
-def _read_status(path):
-    import pyarrow.parquet as pq
-
-    return pq.read_table(path, columns=["status"]).column("status").to_numpy(zero_copy_only=False)

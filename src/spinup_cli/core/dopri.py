@@ -172,10 +172,11 @@ def locate_spinup(y, K, h, speed, p, scratch):
 
 @inline
 def observe(y, speed, p, stats):
-    """Fold the peaks of state ``y`` into ``stats``."""
-    load, mu = contact(y[0], y[1], y[2], y[3], speed, p)[1::5]
+    """Fold the peaks of state ``y`` into ``stats``; return its slip ratio λ [-]."""
+    _, load, _, _, slip, _, mu = contact(y[0], y[1], y[2], y[3], speed, p)
     stats[PEAK_LOAD] = max(stats[PEAK_LOAD], load)
     stats[PEAK_FRICTION] = max(stats[PEAK_FRICTION], abs(mu))
+    return slip
 
 
 @inline
@@ -188,8 +189,8 @@ def begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch):
     evaluate(y, speed, p, K[0])
     stats[PEAK_LOAD] = -np.inf
     stats[PEAK_FRICTION] = -np.inf
-    observe(y, speed, p, stats)
-    stats[SPINUP_TIME] = 0.0 if abs(slip_at(y, speed, p)) <= SPINUP_SLIP else np.nan
+    slip = observe(y, speed, p, stats)
+    stats[SPINUP_TIME] = 0.0 if abs(slip) <= SPINUP_SLIP else np.nan
     counts[STEPS] = 0
     counts[REJECTED] = 0
     counts[STATUS] = STATUS_OK
@@ -247,14 +248,14 @@ def control(y, y_new, K, h, retried, s, counts, scratch):
 
 @inline
 def accept(y, y_new, K, t, h, speed, p, stats, counts, scratch):
-    """Take the step: spin-up on the dense output, peaks, FSAL; y becomes y_new."""
+    """Take the step: peaks, spin-up on the dense output, FSAL; y becomes y_new."""
     counts[STEPS] += 1
-    if np.isnan(stats[SPINUP_TIME]) and abs(slip_at(y_new, speed, p)) <= SPINUP_SLIP:
+    slip = observe(y_new, speed, p, stats)
+    if np.isnan(stats[SPINUP_TIME]) and abs(slip) <= SPINUP_SLIP:
         stats[SPINUP_TIME] = t + h * locate_spinup(y, K, h, speed, p, scratch)
     for i in range(STATE_SIZE):
         y[i] = y_new[i]
         K[0, i] = K[SOLUTION, i]
-    observe(y, speed, p, stats)
 
 
 @inline
