@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pandas as pd
 import pyarrow.parquet as pq
@@ -155,14 +156,42 @@ def wait_for_chunks(folder, count, proc, timeout=120):
     raise AssertionError("no checkpoints appeared")
 
 
+def children(pid):
+    """Process ids whose parent is ``pid`` (Linux /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def alive(pid):
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
 def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
     config = write_config(RESUMABLE)
     out = tmp_path / "r.parquet"
     partial = tmp_path / "r.parquet.partial"
     proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
     wait_for_chunks(partial, 10, proc)
+    workers = children(proc.pid)
+    assert len(workers) >= 2  # the two workers (and multiprocessing's tracker)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    # Orphaned workers notice their parent is gone and exit on their own.
+    deadline = time.monotonic() + 20
+    while any(alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(alive(w) for w in workers)
     assert not out.exists()
     kept = len(list(partial.glob("chunk-*.parquet")))
     assert 10 <= kept < 100

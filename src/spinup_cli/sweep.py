@@ -1,18 +1,12 @@
-"""Sweep orchestration: a grid cut into chunks, fanned out over processes.
+"""Sweep orchestration: chunks solved by :mod:`.chunks`, checkpointed, assembled.
 
-Chunk boundaries depend on the grid alone, so the results are the same to the
-bit for any number of workers and however a sweep was interrupted and resumed.
-Each chunk is one call into compiled code. Workers only compute; the parent
-checkpoints each finished chunk and assembles the file at the end, so data
-flows one way: grid -> workers -> checkpoints -> Parquet.
+Workers only compute; this parent process checkpoints each finished chunk and
+assembles the file at the end, so data flows one way: grid -> chunks ->
+checkpoints -> Parquet. Resuming skips the chunks already checkpointed.
 """
 
-import math
-import multiprocessing
 import os
-import signal
 import time
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,8 +14,9 @@ from pathlib import Path
 import pyarrow.parquet as pq
 
 from . import __version__
+from .chunks import ChunkPlan, solve_chunks
 from .grid import Grid
-from .landing import Problem, output_columns, solve_points
+from .landing import Problem, output_columns
 from .progress import Silent
 from .storage import (
     Checkpoints,
@@ -33,10 +28,6 @@ from .storage import (
     to_table,
 )
 
-MAX_CHUNK_POINTS = 4096
-MIN_CHUNK_POINTS = 16
-TARGET_CHUNKS = 256
-
 
 class SweepError(Exception):
     """A sweep that cannot start as asked; nothing was run or written."""
@@ -44,31 +35,6 @@ class SweepError(Exception):
 
 class SweepIncomplete(Exception):
     """A sweep stopped part-way; its completed chunks are kept for --resume."""
-
-
-@dataclass(frozen=True)
-class ChunkPlan:
-    """Fixed-size chunks of grid indices, sized from the grid alone."""
-
-    points: int
-    chunk_points: int
-
-    @classmethod
-    def for_grid(cls, grid):
-        size = min(MAX_CHUNK_POINTS, max(MIN_CHUNK_POINTS, math.ceil(grid.size / TARGET_CHUNKS)))
-        return cls(grid.size, size)
-
-    @property
-    def count(self):
-        return math.ceil(self.points / self.chunk_points)
-
-    def bounds(self, chunk):
-        start = chunk * self.chunk_points
-        return start, min(start + self.chunk_points, self.points)
-
-    def size(self, chunk):
-        start, stop = self.bounds(chunk)
-        return stop - start
 
 
 @dataclass(frozen=True)
@@ -82,62 +48,6 @@ class SweepReport:
     @property
     def rate(self):
         return self.computed / self.wall_time if self.wall_time > 0 else float("nan")
-
-
-# Worker side: the problem is sent once per process, then only chunk indices.
-_WORKER = {}
-
-
-def _init_worker(problem, grid, plan):
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
-    _WORKER.update(problem=problem, grid=grid, plan=plan)
-
-
-def _solve_chunk_in_worker(chunk):
-    return chunk, _solve_chunk(_WORKER["problem"], _WORKER["grid"], _WORKER["plan"], chunk)
-
-
-def _solve_chunk(problem, grid, plan, chunk):
-    return solve_points(problem, *grid.points(*plan.bounds(chunk)))
-
-
-def solve_chunks(problem, grid, plan, chunks, workers):
-    """Yield ``(chunk, columns)`` for each chunk, in completion order."""
-    chunks = list(chunks)
-    if not chunks:
-        return
-    # Compile (or load) the kernels once here, so that the cache on disk is
-    # complete before any worker starts: workers load it, none compiles.
-    first = _solve_chunk(problem, grid, plan, chunks[0])
-    yield chunks[0], first
-    rest = chunks[1:]
-    if workers == 1 or not rest:
-        for chunk in rest:
-            yield chunk, _solve_chunk(problem, grid, plan, chunk)
-        return
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(
-        max_workers=workers,
-        mp_context=context,
-        initializer=_init_worker,
-        initargs=(problem, grid, plan),
-    )
-    pending = set()
-    queue = iter(rest)
-    try:
-        for chunk in queue:
-            pending.add(pool.submit(_solve_chunk_in_worker, chunk))
-            if len(pending) >= 2 * workers:
-                break
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                yield future.result()
-                nxt = next(queue, None)
-                if nxt is not None:
-                    pending.add(pool.submit(_solve_chunk_in_worker, nxt))
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def sweep(config, workers=2, progress=None):

@@ -1,0 +1,112 @@
+"""Fan-out: a grid cut into chunks, the chunks solved over worker processes.
+
+Chunk boundaries depend on the grid alone, so the results are the same to the
+bit for any number of workers and however a sweep was interrupted. Each chunk
+is one call into compiled code. This module only computes: it imports no
+Parquet, pandas or config code, so that each worker process stays small.
+"""
+
+import math
+import multiprocessing
+import os
+import signal
+import threading
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+
+from .landing import solve_points
+
+MAX_CHUNK_POINTS = 4096
+MIN_CHUNK_POINTS = 16
+TARGET_CHUNKS = 256
+PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
+
+
+@dataclass(frozen=True)
+class ChunkPlan:
+    """Fixed-size chunks of grid indices, sized from the grid alone."""
+
+    points: int
+    chunk_points: int
+
+    @classmethod
+    def for_grid(cls, grid):
+        size = min(MAX_CHUNK_POINTS, max(MIN_CHUNK_POINTS, math.ceil(grid.size / TARGET_CHUNKS)))
+        return cls(grid.size, size)
+
+    @property
+    def count(self):
+        return math.ceil(self.points / self.chunk_points)
+
+    def bounds(self, chunk):
+        start = chunk * self.chunk_points
+        return start, min(start + self.chunk_points, self.points)
+
+    def size(self, chunk):
+        start, stop = self.bounds(chunk)
+        return stop - start
+
+
+# Worker side: the problem is sent once per process, then only chunk indices.
+_WORKER = {}
+
+
+def _exit_with_parent(parent):
+    # A parent killed with SIGKILL cannot tell its workers; they would block
+    # on their task queue forever, holding memory and the parent's stdout.
+    while os.getppid() == parent:
+        threading.Event().wait(PARENT_POLL)
+    os._exit(1)
+
+
+def _init_worker(problem, grid, plan, parent):
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
+    threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
+    _WORKER.update(problem=problem, grid=grid, plan=plan)
+
+
+def _solve_chunk_in_worker(chunk):
+    return chunk, solve_chunk(_WORKER["problem"], _WORKER["grid"], _WORKER["plan"], chunk)
+
+
+def solve_chunk(problem, grid, plan, chunk):
+    return solve_points(problem, *grid.points(*plan.bounds(chunk)))
+
+
+def solve_chunks(problem, grid, plan, chunks, workers):
+    """Yield ``(chunk, columns)`` for each chunk, in completion order."""
+    chunks = list(chunks)
+    if not chunks:
+        return
+    # Compile (or load) the kernels once here, so that the cache on disk is
+    # complete before any worker starts: workers load it, none compiles.
+    first = solve_chunk(problem, grid, plan, chunks[0])
+    yield chunks[0], first
+    rest = chunks[1:]
+    if workers == 1 or not rest:
+        for chunk in rest:
+            yield chunk, solve_chunk(problem, grid, plan, chunk)
+        return
+    context = multiprocessing.get_context("spawn")
+    pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=context,
+        initializer=_init_worker,
+        initargs=(problem, grid, plan, os.getpid()),
+    )
+    pending = set()
+    queue = iter(rest)
+    try:
+        for chunk in queue:
+            pending.add(pool.submit(_solve_chunk_in_worker, chunk))
+            if len(pending) >= 2 * workers:
+                break
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                yield future.result()
+                nxt = next(queue, None)
+                if nxt is not None:
+                    pending.add(pool.submit(_solve_chunk_in_worker, nxt))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
