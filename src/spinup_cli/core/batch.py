@@ -2,12 +2,14 @@
 
 One landing alone is bound by the latency of its chain of right-hand-side
 evaluations. Here a batch of lanes, each a landing with its own time, step,
-accept/reject and failure, goes through every stage together, so that the
-chains of different lanes overlap in the processor. A lane that finishes or
-fails is refilled with the next landing at once. Each lane runs the helpers of
-the one-landing kernel (dopri.py) in the same order, so its results are those
-of ``integrate_landing`` to the bit, whatever the batch width.
+accept/reject and failure, goes through every stage together in loops over
+lanes that the compiler vectorises. A lane that finishes or fails takes the
+next landing at once. The lanes run the functions of the one-landing kernel
+(dopri.py) in the same order, so each result is that of ``integrate_landing``
+to the bit, whatever the batch width.
 """
+
+import math
 
 import numpy as np
 
@@ -15,18 +17,20 @@ from ._jit import jit
 from .dopri import (
     ACCEPT,
     FAIL,
+    PEAK_FRICTION,
+    PEAK_LOAD,
     REJECT,
-    SOLUTION,
+    SPINUP_TIME,
     STATUS,
     accept,
+    attempt_lanes,
     begin,
     control,
-    evaluate,
-    stage_state,
+    error_norms,
 )
 from .rhs import STATE_SIZE
 
-DEFAULT_WIDTH = 8  # lanes; see `make bench` for the choice
+DEFAULT_WIDTH = 32  # lanes; `make bench` measures the choice
 
 
 @jit
@@ -42,12 +46,18 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     """
     n = speeds.shape[0]
     lanes = max(1, min(width, n))
-    y = np.empty((lanes, STATE_SIZE))
-    y_new = np.empty((lanes, STATE_SIZE))
-    scratch = np.empty((lanes, STATE_SIZE))
-    K = np.empty((lanes, 7, STATE_SIZE))
-    stats = np.empty((lanes, 3))
+    Y = np.zeros((STATE_SIZE, lanes))
+    Y_new = np.zeros((STATE_SIZE, lanes))
+    S = np.zeros((STATE_SIZE, lanes))
+    K = np.zeros((7, STATE_SIZE, lanes))
+    obs = np.zeros((3, lanes))
+    stats = np.zeros((lanes, 3))
     counts = np.zeros((lanes, 3), dtype=np.int64)
+    lane_speed = np.ones(lanes)
+    lane_atol = np.ones(lanes)
+    lane_rtol = np.ones(lanes)
+    err = np.zeros(lanes)
+    check = np.zeros(lanes)
     t = np.zeros(lanes)
     h = np.zeros(lanes)
     last = np.zeros(lanes, dtype=np.bool_)
@@ -61,19 +71,24 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
         for lane in range(lanes):
             if point[lane] < 0 and queued < n:
                 point[lane] = queued
+                lane_speed[lane] = speeds[queued]
+                lane_atol[lane] = solvers[solver_of[queued]].atol
+                lane_rtol[lane] = solvers[solver_of[queued]].rtol
                 t[lane] = 0.0
                 retried[lane] = False
                 h[lane] = begin(
-                    y[lane],
-                    K[lane],
+                    Y,
+                    K,
+                    obs,
+                    lane,
                     speeds[queued],
                     sink_rates[queued],
                     omega0s[queued],
                     p,
                     solvers[solver_of[queued]],
-                    stats[lane],
-                    counts[lane],
-                    scratch[lane],
+                    stats,
+                    counts,
+                    S,
                 )
                 queued += 1
                 active += 1
@@ -85,52 +100,42 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                 last[lane] = t[lane] + h[lane] >= duration
                 if last[lane]:
                     h[lane] = duration - t[lane]
-        for stage in range(1, SOLUTION + 1):
-            for lane in range(lanes):
-                k = point[lane]
-                if k >= 0:
-                    target = y_new[lane] if stage == SOLUTION else scratch[lane]
-                    stage_state(y[lane], K[lane], h[lane], stage, target)
-                    evaluate(target, speeds[k], p, K[lane, stage])
+        attempt_lanes(Y, Y_new, K, h, lane_speed, p, S, obs)
+        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check)
         for lane in range(lanes):
             k = point[lane]
             if k < 0:
                 continue
             s = solvers[solver_of[k]]
             outcome, h_next = control(
-                y[lane],
-                y_new[lane],
-                K[lane],
-                h[lane],
-                retried[lane],
-                s,
-                counts[lane],
-                scratch[lane],
+                err[lane], math.isfinite(check[lane]), lane, h[lane], retried[lane], s, counts
             )
             finished = outcome == FAIL
             if not finished:
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
                     accept(
-                        y[lane],
-                        y_new[lane],
-                        K[lane],
+                        Y,
+                        Y_new,
+                        K,
+                        obs,
+                        lane,
                         t[lane],
                         h[lane],
-                        speeds[k],
+                        lane_speed[lane],
                         p,
-                        stats[lane],
-                        counts[lane],
-                        scratch[lane],
+                        stats,
+                        counts,
+                        S,
                     )
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
                     finished = not t[lane] < s.duration
                 h[lane] = h_next
             if finished:
-                real_out[k, 0] = y[lane, 4]
-                real_out[k, 1] = stats[lane, 2]
-                real_out[k, 2] = stats[lane, 0]
-                real_out[k, 3] = stats[lane, 1]
+                real_out[k, 0] = Y[4, lane]
+                real_out[k, 1] = stats[lane, SPINUP_TIME]
+                real_out[k, 2] = stats[lane, PEAK_LOAD]
+                real_out[k, 3] = stats[lane, PEAK_FRICTION]
                 int_out[k, 0] = counts[lane, 0]
                 int_out[k, 1] = counts[lane, 1]
                 int_out[k, 2] = counts[lane, STATUS]

@@ -1,9 +1,15 @@
-"""Dormand-Prince 5(4) for one landing, adaptive or fixed step.
+"""Dormand-Prince 5(4), adaptive or fixed step, on lanes of landings.
 
 The tableau, error estimate and step control follow scipy's RK45 and Hairer's
 dopri5: local extrapolation (the 5th-order solution is kept), FSAL, an RMS
 error norm scaled by ``atol + rtol max(|y_n|, |y_n+1|)``, and the step factor
 ``0.9 err^(-1/5)`` bounded to [0.2, 10]. No allocation in the step loop.
+
+State lives in structure-of-arrays form, ``Y[component, lane]``: the stages
+of all lanes are computed in loops over lanes that the compiler vectorises,
+while step control is per lane. ``integrate_landing`` is the one-landing
+kernel (one lane, with a time history); batch.py drives many lanes through
+the same functions, so both give the same results to the bit.
 """
 
 import math
@@ -78,63 +84,85 @@ LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
 # Outcomes of one attempted step.
 ACCEPT, REJECT, FAIL = 0, 1, 2
 
-# Per-landing accumulators, one small array each so that a batch keeps a row
-# per lane: STATS (floats) and COUNTS (integers).
+# Per-landing accumulators, a row per lane: stats (floats), counts (integers).
+# Helpers take the whole array and the lane: a row view per call costs more
+# than the arithmetic it carries.
 PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME = 0, 1, 2
 STEPS, REJECTED, STATUS = 0, 1, 2
+# Observables of the last evaluation, a column per lane (see rhs.rates).
+OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
-def evaluate(y, speed, p, out):
-    """Write the state derivatives at ``y`` into ``out``."""
-    d0, d1, d2, d3, d4 = rates(y[0], y[1], y[2], y[3], speed, p)
-    out[0] = d0
-    out[1] = d1
-    out[2] = d2
-    out[3] = d3
-    out[4] = d4
+def evaluate_lane(S, lane, speed, p, out, obs):
+    """Derivatives at state column ``S[:, lane]`` into ``out[:, lane]``; observables too."""
+    d0, d1, d2, d3, d4, load, slip, mu = rates(
+        S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, p
+    )
+    out[0, lane] = d0
+    out[1, lane] = d1
+    out[2, lane] = d2
+    out[3, lane] = d3
+    out[4, lane] = d4
+    obs[OBS_LOAD, lane] = load
+    obs[OBS_SLIP, lane] = slip
+    obs[OBS_MU, lane] = mu
 
 
 @inline
-def slip_at(y, speed, p):
-    """Slip ratio λ [-] of state ``y``."""
-    return contact(y[0], y[1], y[2], y[3], speed, p)[4]
-
-
-@inline
-def rms_norm(x, scale):
-    total = 0.0
+def stage_lanes(Y, K, h, stage, out):
+    """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated."""
+    lanes = Y.shape[1]
     for i in range(STATE_SIZE):
-        total += (x[i] / scale[i]) ** 2
-    return math.sqrt(total / STATE_SIZE)
-
-
-@inline
-def stage_state(y, K, h, stage, out):
-    """``out = y + h Σ_j a_sj K_j``: the state at which stage ``stage`` is evaluated."""
-    for i in range(STATE_SIZE):
-        acc = 0.0
+        for lane in range(lanes):
+            out[i, lane] = 0.0
         for j in range(stage):
-            acc += STAGES[stage, j] * K[j, i]
-        out[i] = y[i] + h * acc
+            a = STAGES[stage, j]
+            for lane in range(lanes):
+                out[i, lane] += a * K[j, i, lane]
+        for lane in range(lanes):
+            out[i, lane] = Y[i, lane] + h[lane] * out[i, lane]
 
 
 @inline
-def initial_step(y, f, speed, p, s, scratch, f1):
-    """First step of the adaptive method (Hairer et al., II.4; scipy's choice)."""
+def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
+    """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result.
+
+    Lanes that are idle compute on stale values, which is cheaper than asking.
+    """
+    lanes = Y.shape[1]
+    for stage in range(1, SOLUTION + 1):
+        target = Y_new if stage == SOLUTION else S
+        stage_lanes(Y, K, h, stage, target)
+        Ks = K[stage]
+        for lane in range(lanes):
+            evaluate_lane(target, lane, speeds[lane], p, Ks, obs)
+
+
+@inline
+def initial_step(Y, K, lane, speed, p, s, S, obs):
+    """First step of the adaptive method (Hairer et al., II.4; scipy's choice).
+
+    Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch.
+    """
+    d0 = 0.0
+    d1 = 0.0
     for i in range(STATE_SIZE):
-        scratch[i] = s.atol + abs(y[i]) * s.rtol
-    d0 = rms_norm(y, scratch)
-    d1 = rms_norm(f, scratch)
+        scale = s.atol + abs(Y[i, lane]) * s.rtol
+        d0 += (Y[i, lane] / scale) ** 2
+        d1 += (K[0, i, lane] / scale) ** 2
+    d0 = math.sqrt(d0 / STATE_SIZE)
+    d1 = math.sqrt(d1 / STATE_SIZE)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, s.duration)
     for i in range(STATE_SIZE):
-        f1[i] = y[i] + h0 * f[i]
-    evaluate(f1, speed, p, f1)
-    total = 0.0
+        S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
+    evaluate_lane(S, lane, speed, p, K[1], obs)
+    d2 = 0.0
     for i in range(STATE_SIZE):
-        total += ((f1[i] - f[i]) / scratch[i]) ** 2
-    d2 = math.sqrt(total / STATE_SIZE) / h0
+        scale = s.atol + abs(Y[i, lane]) * s.rtol
+        d2 += ((K[1, i, lane] - K[0, i, lane]) / scale) ** 2
+    d2 = math.sqrt(d2 / STATE_SIZE) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -143,8 +171,95 @@ def initial_step(y, f, speed, p, s, scratch, f1):
 
 
 @inline
-def dense_state(y, K, h, theta, out):
-    """State at ``t + θh`` inside the last step, from Shampine's interpolant."""
+def observe(obs, lane, stats):
+    """Fold the observables of the lane's last evaluation into its peaks."""
+    stats[lane, PEAK_LOAD] = max(stats[lane, PEAK_LOAD], obs[OBS_LOAD, lane])
+    stats[lane, PEAK_FRICTION] = max(stats[lane, PEAK_FRICTION], abs(obs[OBS_MU, lane]))
+
+
+@inline
+def begin(Y, K, obs, lane, speed, sink_rate, omega0, p, s, stats, counts, S):
+    """Set up a landing at touchdown in ``lane``; return its first step [s]."""
+    for i in range(STATE_SIZE):
+        Y[i, lane] = 0.0
+    Y[1, lane] = sink_rate
+    Y[2, lane] = omega0
+    evaluate_lane(Y, lane, speed, p, K[0], obs)
+    stats[lane, PEAK_LOAD] = -np.inf
+    stats[lane, PEAK_FRICTION] = -np.inf
+    observe(obs, lane, stats)
+    stats[lane, SPINUP_TIME] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
+    counts[lane, STEPS] = 0
+    counts[lane, REJECTED] = 0
+    counts[lane, STATUS] = STATUS_OK
+    if s.method == METHOD_FIXED:
+        return s.step
+    h = initial_step(Y, K, lane, speed, p, s, S, obs)
+    return min(max(h, s.min_step), s.max_step)
+
+
+@inline
+def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
+    """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
+
+    ``check[lane]`` sums the new state and its derivative: it is finite only if
+    all of them are (NaN and inf propagate). A loop over lanes, innermost, so
+    that the compiler vectorises it.
+    """
+    lanes = Y.shape[1]
+    for lane in range(lanes):
+        err[lane] = 0.0
+        check[lane] = 0.0
+    for i in range(STATE_SIZE):
+        for lane in range(lanes):
+            check[lane] += Y_new[i, lane] + K[SOLUTION, i, lane]
+        for lane in range(lanes):
+            acc = 0.0
+            for j in range(7):
+                acc += ERROR[j] * K[j, i, lane]
+            scale = atol[lane] + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
+            e = h[lane] * acc / scale
+            err[lane] += e * e
+    for lane in range(lanes):
+        err[lane] = math.sqrt(err[lane] / STATE_SIZE)
+
+
+@inline
+def control(err, finite, lane, h, retried, s, counts):
+    """Judge a lane's attempted step: ``(outcome, next step [s])``; failures go in counts.
+
+    err: the lane's error estimate from :func:`error_norms`; finite: whether
+    its new state and derivative are finite.
+    """
+    if s.method == METHOD_FIXED:
+        if finite:
+            return ACCEPT, h
+        counts[lane, STATUS] = STATUS_NONFINITE
+        return FAIL, h
+    if not finite:
+        err = np.inf
+    if err <= 1.0:
+        # The growth that reaches max_step wins whenever SAFETY err^(-1/5) >=
+        # max_step / h, i.e. err <= (SAFETY h / max_step)^5: that needs no pow,
+        # the costliest operation of the step, and it is the common case.
+        reach = SAFETY * h / s.max_step
+        if not retried and h * MAX_FACTOR >= s.max_step and err <= reach**5:
+            return ACCEPT, s.max_step
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
+        if retried:
+            factor = min(1.0, factor)  # no growth straight after a rejection
+        return ACCEPT, min(h * factor, s.max_step)
+    counts[lane, REJECTED] += 1
+    if h <= s.min_step:
+        counts[lane, STATUS] = STATUS_MIN_STEP if finite else STATUS_NONFINITE
+        return FAIL, h
+    shrink = max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT) if finite else MIN_FACTOR
+    return REJECT, max(h * shrink, s.min_step)
+
+
+@inline
+def dense_state(Y, K, lane, h, theta, out):
+    """State at ``t + θh`` inside the lane's last step into ``out[:, lane]`` (Shampine)."""
     t2 = theta * theta
     t3 = t2 * theta
     t4 = t3 * theta
@@ -152,18 +267,21 @@ def dense_state(y, K, h, theta, out):
         acc = 0.0
         for st in range(7):
             w = DENSE[st, 0] * theta + DENSE[st, 1] * t2 + DENSE[st, 2] * t3 + DENSE[st, 3] * t4
-            acc += K[st, i] * w
-        out[i] = y[i] + h * acc
+            acc += K[st, i, lane] * w
+        out[i, lane] = Y[i, lane] + h * acc
 
 
 @inline
-def locate_spinup(y, K, h, speed, p, scratch):
-    """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection)."""
+def locate_spinup(Y, K, lane, h, speed, p, S):
+    """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection).
+
+    ``S[:, lane]``, free once the step's stages are done, holds the trial states.
+    """
     lo, hi = 0.0, 1.0
     for _ in range(LOCATE_ITERATIONS):
         mid = 0.5 * (lo + hi)
-        dense_state(y, K, h, mid, scratch)
-        if abs(slip_at(scratch, speed, p)) <= SPINUP_SLIP:
+        dense_state(Y, K, lane, h, mid, S)
+        if abs(contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, p)[4]) <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid
@@ -171,112 +289,38 @@ def locate_spinup(y, K, h, speed, p, scratch):
 
 
 @inline
-def observe(y, speed, p, stats):
-    """Fold the peaks of state ``y`` into ``stats``; return its slip ratio λ [-]."""
-    _, load, _, _, slip, _, mu = contact(y[0], y[1], y[2], y[3], speed, p)
-    stats[PEAK_LOAD] = max(stats[PEAK_LOAD], load)
-    stats[PEAK_FRICTION] = max(stats[PEAK_FRICTION], abs(mu))
-    return slip
-
-
-@inline
-def begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch):
-    """Set up a landing at touchdown; return the first step [s]."""
+def accept(Y, Y_new, K, obs, lane, t, h, speed, p, stats, counts, S):
+    """Take the lane's step: peaks and slip from the FSAL stage, spin-up, Y = Y_new."""
+    counts[lane, STEPS] += 1
+    observe(obs, lane, stats)
+    if np.isnan(stats[lane, SPINUP_TIME]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP:
+        stats[lane, SPINUP_TIME] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
     for i in range(STATE_SIZE):
-        y[i] = 0.0
-    y[1] = sink_rate
-    y[2] = omega0
-    evaluate(y, speed, p, K[0])
-    stats[PEAK_LOAD] = -np.inf
-    stats[PEAK_FRICTION] = -np.inf
-    slip = observe(y, speed, p, stats)
-    stats[SPINUP_TIME] = 0.0 if abs(slip) <= SPINUP_SLIP else np.nan
-    counts[STEPS] = 0
-    counts[REJECTED] = 0
-    counts[STATUS] = STATUS_OK
-    if s.method == METHOD_FIXED:
-        return s.step
-    h = initial_step(y, K[0], speed, p, s, scratch, K[1])
-    return min(max(h, s.min_step), s.max_step)
+        Y[i, lane] = Y_new[i, lane]
+        K[0, i, lane] = K[SOLUTION, i, lane]
 
 
 @inline
-def attempt(y, y_new, K, h, speed, p, scratch):
-    """Stages 2-7 of one step from ``y`` with ``K[0]`` known; ``y_new`` is the result."""
-    for stage in range(1, SOLUTION):
-        stage_state(y, K, h, stage, scratch)
-        evaluate(scratch, speed, p, K[stage])
-    stage_state(y, K, h, SOLUTION, y_new)
-    evaluate(y_new, speed, p, K[SOLUTION])
-
-
-@inline
-def control(y, y_new, K, h, retried, s, counts, scratch):
-    """Judge an attempted step: ``(outcome, next step [s])``; marks failures in counts."""
-    finite = True
-    for i in range(STATE_SIZE):
-        if not (math.isfinite(y_new[i]) and math.isfinite(K[SOLUTION, i])):
-            finite = False
-    if s.method == METHOD_FIXED:
-        if finite:
-            return ACCEPT, h
-        counts[STATUS] = STATUS_NONFINITE
-        return FAIL, h
-    err = np.inf
-    if finite:
-        for i in range(STATE_SIZE):
-            acc = 0.0
-            for j in range(7):
-                acc += ERROR[j] * K[j, i]
-            scratch[i] = h * acc / (s.atol + s.rtol * max(abs(y[i]), abs(y_new[i])))
-        total = 0.0
-        for i in range(STATE_SIZE):
-            total += scratch[i] * scratch[i]
-        err = math.sqrt(total / STATE_SIZE)
-    if err <= 1.0:
-        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
-        if retried:
-            factor = min(1.0, factor)  # no growth straight after a rejection
-        return ACCEPT, min(h * factor, s.max_step)
-    counts[REJECTED] += 1
-    if h <= s.min_step:
-        counts[STATUS] = STATUS_MIN_STEP if finite else STATUS_NONFINITE
-        return FAIL, h
-    shrink = max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT) if finite else MIN_FACTOR
-    return REJECT, max(h * shrink, s.min_step)
-
-
-@inline
-def accept(y, y_new, K, t, h, speed, p, stats, counts, scratch):
-    """Take the step: peaks, spin-up on the dense output, FSAL; y becomes y_new."""
-    counts[STEPS] += 1
-    slip = observe(y_new, speed, p, stats)
-    if np.isnan(stats[SPINUP_TIME]) and abs(slip) <= SPINUP_SLIP:
-        stats[SPINUP_TIME] = t + h * locate_spinup(y, K, h, speed, p, scratch)
-    for i in range(STATE_SIZE):
-        y[i] = y_new[i]
-        K[0, i] = K[SOLUTION, i]
-
-
-@inline
-def record_row(history, row, t, y, speed, p):
-    """Write the observables of state ``y`` at time ``t``; grows by doubling."""
+def record_row(history, row, t, Y, speed, p):
+    """Write the observables of lane 0 at time ``t``; grows by doubling."""
     if row >= history.shape[0]:
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
-    strut, load, radius, vr, slip, dbristle, mu = contact(y[0], y[1], y[2], y[3], speed, p)
+    strut, load, radius, vr, slip, dbristle, mu = contact(
+        Y[0, 0], Y[1, 0], Y[2, 0], Y[3, 0], speed, p
+    )
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
     history[row, 3] = slip
     history[row, 4] = mu
-    history[row, 5] = y[2]
+    history[row, 5] = Y[2, 0]
     history[row, 6] = radius
-    history[row, 7] = y[4]
-    history[row, 8] = y[0]
-    history[row, 9] = y[1]
-    history[row, 10] = y[3]
+    history[row, 7] = Y[4, 0]
+    history[row, 8] = Y[0, 0]
+    history[row, 9] = Y[1, 0]
+    history[row, 10] = Y[3, 0]
     return history
 
 
@@ -288,43 +332,51 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
     speed v [m/s]; sink_rate ż(0) [m/s]; omega0 ω(0) [rad/s]; record: keep the
     time history of the accepted steps.
 
-    Returns ``(stats, counts, history)``: stats = (peak_load [N], peak_friction
-    [-], spinup_time [s]), counts = (steps, rejected_steps, status), history
-    with the columns of :data:`~.types.HISTORY_COLUMNS` (no rows unless
-    record). Peaks are over the accepted steps; the spin-up time is located on
-    the dense output, NaN if |λ| never falls to 0.01. The wear is ``y[4]``,
-    returned as the fourth element.
+    Returns ``(stats, counts, history, wear)``: stats = (peak_load [N],
+    peak_friction [-], spinup_time [s]), counts = (steps, rejected_steps,
+    status), history with the columns of :data:`~.types.HISTORY_COLUMNS` (no
+    rows unless record), wear V_N [N s]. Peaks are over the accepted steps;
+    the spin-up time is located on the dense output, NaN if |λ| never falls
+    to 0.01.
     """
-    y = np.empty(STATE_SIZE)
-    y_new = np.empty(STATE_SIZE)
-    scratch = np.empty(STATE_SIZE)
-    K = np.empty((7, STATE_SIZE))
-    stats = np.empty(3)
-    counts = np.zeros(3, dtype=np.int64)
+    Y = np.empty((STATE_SIZE, 1))
+    Y_new = np.empty((STATE_SIZE, 1))
+    S = np.empty((STATE_SIZE, 1))
+    K = np.empty((7, STATE_SIZE, 1))
+    obs = np.empty((3, 1))
+    h = np.empty(1)
+    speeds = np.full(1, speed)
+    atol = np.full(1, s.atol)
+    rtol = np.full(1, s.rtol)
+    err = np.empty(1)
+    check = np.empty(1)
+    stats = np.empty((1, 3))
+    counts = np.zeros((1, 3), dtype=np.int64)
     capacity = int(min(s.duration / min(s.max_step, s.step), 1e6)) + 2 if record else 0
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0
 
-    h = begin(y, K, speed, sink_rate, omega0, p, s, stats, counts, scratch)
+    h[0] = begin(Y, K, obs, 0, speed, sink_rate, omega0, p, s, stats, counts, S)
     t = 0.0
     if record:
-        history = record_row(history, rows, t, y, speed, p)
+        history = record_row(history, rows, t, Y, speed, p)
         rows += 1
     retried = False
     while t < s.duration:
-        last = t + h >= s.duration
+        last = t + h[0] >= s.duration
         if last:
-            h = s.duration - t
-        attempt(y, y_new, K, h, speed, p, scratch)
-        outcome, h_next = control(y, y_new, K, h, retried, s, counts, scratch)
+            h[0] = s.duration - t
+        attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs)
+        error_norms(Y, Y_new, K, h, atol, rtol, err, check)
+        outcome, h_next = control(err[0], math.isfinite(check[0]), 0, h[0], retried, s, counts)
         if outcome == FAIL:
             break
         retried = outcome == REJECT
         if outcome == ACCEPT:
-            accept(y, y_new, K, t, h, speed, p, stats, counts, scratch)
-            t = s.duration if last else t + h
+            accept(Y, Y_new, K, obs, 0, t, h[0], speed, p, stats, counts, S)
+            t = s.duration if last else t + h[0]
             if record:
-                history = record_row(history, rows, t, y, speed, p)
+                history = record_row(history, rows, t, Y, speed, p)
                 rows += 1
-        h = h_next
-    return stats, counts, history[:rows], y[4]
+        h[0] = h_next
+    return stats[0], counts[0], history[:rows], Y[4, 0]

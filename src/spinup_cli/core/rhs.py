@@ -50,7 +50,12 @@ def contact(z, zdot, omega, bristle, speed, p):
 
 @inline
 def rates(z, zdot, omega, bristle, speed, p):
-    """Time derivatives of the state: ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt)``."""
+    """Time derivatives of the state and what the integrator observes there.
+
+    Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, load [N], slip [-], mu [-])``: the
+    observables come free with the derivatives, so the FSAL stage at the end of
+    a step also gives that step's peaks and slip.
+    """
     strut, load, radius, _, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
     return (
         zdot,
@@ -58,4 +63,7 @@ def rates(z, zdot, omega, bristle, speed, p):
         wheel_acceleration(mu * load, radius, p.inertia),  # eqs. 21-22
         dbristle,
         wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26
+        load,
+        slip,
+        mu,
     )
