@@ -28,12 +28,12 @@ test: $(STAMP) lint
 	$(BIN)/pytest
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests
-	$(BIN)/ruff format --check src tests
+	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff format --check src tests benchmarks
 
 format: $(STAMP)
-	$(BIN)/ruff format src tests
-	$(BIN)/ruff check --fix src tests
+	$(BIN)/ruff format src tests benchmarks
+	$(BIN)/ruff check --fix src tests benchmarks
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .ruff_cache
@@ -47,3 +47,8 @@ results/table3.parquet: configs/table3.toml $(SOURCES) | $(STAMP)
 .PHONY: table3
 table3: results/table3.parquet
 	$(BIN)/spinup show $<
+
+## bench: per-landing cost of scipy, the kernels and the sweep -> results/BENCHMARKS.md
+.PHONY: bench
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench.py

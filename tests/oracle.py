@@ -37,10 +37,8 @@ def static_radius(p=B747):
     return p["R"] - p["m"] * p["g"] / p["n"] / p["kt"] / 3
 
 
-def landing(
-    s0, v, sink, vertical_load="gear", limit=1.0, rtol=1e-12, atol=1e-12, p=B747, duration=2.0
-):
-    """Wear, spin-up time, peak load and peak |μ| of one landing, by DOP853."""
+def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747):
+    """The landing as scipy takes it: ``(rhs, contact, y0)``, from MODEL.md."""
     I = inertia(p)
     r_static = static_radius(p)
 
@@ -68,11 +66,27 @@ def landing(
             F * abs(lam),
         ]
 
+    return rhs, contact, [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
+
+
+def landing(
+    s0,
+    v,
+    sink,
+    vertical_load="gear",
+    limit=1.0,
+    rtol=1e-12,
+    atol=1e-12,
+    p=B747,
+    duration=2.0,
+):
+    """Wear, spin-up time, peak load and peak |μ| of one landing, by DOP853."""
+    rhs, contact, y0 = model(s0, v, sink, vertical_load, limit, p)
+
     def spun_up(t, y):
         return abs(contact(y)[2]) - 0.01
 
     spun_up.direction = -1
-    y0 = [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
     sol = solve_ivp(
         rhs,
         (0, duration),

@@ -1,0 +1,176 @@
+"""`make bench`: per-landing cost of each way to run the model, in one run.
+
+Measures, on this machine and in this one process (or its children):
+(a) scipy solve_ivp RK45 on the same model (the test oracle's right-hand side),
+(b) the one-landing kernel, (c) the batched kernel on one core, by width,
+(d) `spinup sweep` end to end with 1 and 2 workers, plus the cold compile and
+CLI start-up. Writes results/BENCHMARKS.md. A benchmark, not a test: nothing
+here asserts a time.
+"""
+
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+import scipy
+from scipy.integrate import solve_ivp
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+
+import spinup_cli  # noqa: E402
+from spinup_cli.config import parse_config  # noqa: E402
+from spinup_cli.core.dopri import integrate_landing  # noqa: E402
+from spinup_cli.grid import Grid  # noqa: E402
+from spinup_cli.landing import Problem, solve_points  # noqa: E402
+
+import oracle  # noqa: E402
+
+SWEEP_POINTS = int(os.environ.get("SPINUP_BENCH_POINTS", "100000"))
+SPINUP = [str(ROOT / ".venv/bin/spinup")]
+
+
+def best_of(repeats, fn):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def scipy_rk45():
+    rhs, _, y0 = oracle.model(1.0, 75.6, 2.0)
+    return best_of(
+        3,
+        lambda: solve_ivp(rhs, (0, 2), y0, method="RK45", rtol=1e-3, atol=1e-3, max_step=1e-3),
+    )
+
+
+def one_landing(problem):
+    omega0 = 0.0
+    integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False)
+    n = 200
+    return (
+        best_of(
+            3,
+            lambda: [
+                integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False)
+                for _ in range(n)
+            ],
+        )
+        / n
+    )
+
+
+def batched(problem, grid, width):
+    points = grid.points()
+    solve_points(problem, *[a[:8] for a in points], width=width)
+    return best_of(3, lambda: solve_points(problem, *points, width=width)) / grid.size
+
+
+def run(args, env=None):
+    start = time.perf_counter()
+    subprocess.run(SPINUP + args, check=True, capture_output=True, env=env)
+    return time.perf_counter() - start
+
+
+def sweep_config(folder, points):
+    side = round(points**0.5)
+    path = Path(folder) / "bench.toml"
+    path.write_text(
+        f"[sweep]\nslip_ratio = {{ start = 0.0, stop = 1.0, num = {side} }}\n"
+        f"touchdown_speed = {{ start = 60.0, stop = 100.0, num = {side} }}\n"
+    )
+    return path, side * side
+
+
+def main():
+    paper = parse_config(
+        "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 40 }\n"
+        "touchdown_speed = { start = 70.0, stop = 90.0, num = 50 }\n"
+    )
+    problem, grid = Problem.from_config(paper), Grid.from_config(paper)
+    rows = []
+    t_scipy = scipy_rk45()
+    rows.append(("(a) scipy solve_ivp RK45, one landing", t_scipy))
+    t_one = one_landing(problem)
+    rows.append(("(b) one-landing kernel", t_one))
+    widths = {w: batched(problem, grid, w) for w in (1, 4, 8, 16, 32, 64)}
+    for w, t in widths.items():
+        rows.append((f"(c) batched kernel, one core, width {w}", t))
+
+    with tempfile.TemporaryDirectory() as tmp:
+        config, points = sweep_config(tmp, SWEEP_POINTS)
+        sweeps = {}
+        for workers in (1, 2):
+            out = Path(tmp) / f"w{workers}.parquet"
+            sweeps[workers] = run(
+                ["sweep", str(config), "--output", str(out), "--workers", str(workers), "--quiet"]
+            )
+        for workers, t in sweeps.items():
+            rows.append((f"(d) spinup sweep, {points} points, {workers} worker(s)", t / points))
+        cold_env = dict(os.environ, SPINUP_CACHE_DIR=str(Path(tmp) / "cold-cache"))
+        cold = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
+        warm = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
+        helps = best_of(3, lambda: run(["--help"]))
+        check = best_of(3, lambda: run(["check", str(ROOT / "configs/table3.toml")]))
+
+    best_width = min(widths, key=widths.get)
+    t_batch = widths[best_width]
+    lines = [
+        "# Benchmarks",
+        "",
+        "Made by `make bench` (benchmarks/bench.py) in one run on one machine; per-landing",
+        "times at the paper's solver settings (adaptive Dormand-Prince, 2 s, max_step 1e-3,",
+        "rtol = atol = 1e-3), best of 3. Regenerate rather than edit.",
+        "",
+        f"- machine: {platform.processor() or platform.machine()}, {_cpu_model()}, "
+        f"{os.cpu_count()} cores, {platform.system()} {platform.release()}",
+        f"- versions: Python {platform.python_version()}, numpy {np.__version__}, "
+        f"numba {numba.__version__}, scipy {scipy.__version__}, spinup {spinup_cli.__version__}",
+        "",
+        "| what | per landing | vs scipy |",
+        "|---|---|---|",
+    ]
+    for name, t in rows:
+        lines.append(f"| {name} | {t * 1e3:.4f} ms | {t_scipy / t:.0f}x |")
+    lines += [
+        "",
+        "Ratios:",
+        f"- batched kernel (width {best_width}) over scipy RK45, one core: "
+        f"{t_scipy / t_batch:.0f}x",
+        f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
+        f"- `spinup sweep`, 2 workers over 1 worker: {sweeps[1] / sweeps[2]:.2f}x "
+        f"({points} points: {sweeps[1]:.1f} s and {sweeps[2]:.1f} s end to end)",
+        "",
+        "Start-up:",
+        f"- cold `spinup run` with an empty kernel cache (compiles): {cold:.1f} s; "
+        f"the same run warm: {warm:.2f} s",
+        f"- `spinup --help`: {helps:.2f} s; `spinup check configs/table3.toml`: {check:.2f} s "
+        "(neither imports numba)",
+        "",
+    ]
+    out = ROOT / "results/BENCHMARKS.md"
+    out.write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+def _cpu_model():
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown CPU"
+
+
+if __name__ == "__main__":
+    main()
