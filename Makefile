@@ -42,7 +42,7 @@ clean:
 SOURCES := $(shell find src -name '*.py')
 
 results/table3.parquet: configs/table3.toml $(SOURCES) | $(STAMP)
-	$(BIN)/spinup sweep $< --output $@ --force
+	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
 .PHONY: table3
 table3: results/table3.parquet
@@ -52,3 +52,33 @@ table3: results/table3.parquet
 .PHONY: bench
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
+
+# ---- the paper (issue 4): tables, figures, report; outputs are committed
+PAPER := $(BIN)/python -m spinup_cli.paper
+TABLES := results/table3.parquet results/table4.parquet
+FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png)
+
+results/table4.parquet: configs/table4.toml $(SOURCES) | $(STAMP)
+	$(BIN)/spinup sweep $< --output $@ --force --quiet
+
+results/fig3.png results/fig6.png results/fig7.png results/fig8.png: \
+		configs/baseline.toml $(SOURCES) | $(STAMP)
+	$(PAPER) $(basename $(notdir $@)) $@
+
+results/fig9.png: results/table3.parquet configs/baseline.toml $(SOURCES) | $(STAMP)
+	$(PAPER) fig9 $@ $<
+
+results/fig10.png: $(TABLES) configs/baseline.toml $(SOURCES) | $(STAMP)
+	$(PAPER) fig10 $@ $(TABLES)
+
+results/REPORT.md: $(TABLES) configs/baseline.toml $(SOURCES) | $(STAMP)
+	$(PAPER) report $@ $(TABLES)
+
+.PHONY: tables figures report paper table4 fig3 fig6 fig7 fig8 fig9 fig10
+tables: $(TABLES)
+figures: $(FIGURES)
+report: results/REPORT.md
+paper: tables figures report
+table4: results/table4.parquet
+	$(BIN)/spinup show $< --columns sink_rate
+fig3 fig6 fig7 fig8 fig9 fig10: %: results/%.png

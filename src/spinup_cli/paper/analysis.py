@@ -1,0 +1,86 @@
+"""Numbers the report and figures share: comparisons, fits, sensitivities."""
+
+import itertools
+
+import numpy as np
+
+from ..config import parse_config
+from ..sweep import sweep
+from .reference import TABLE3_SLIPS, TABLE3_SPEEDS, TABLE3_WEAR
+
+#: MODEL.md's switches and the values the report compares.
+SWITCHES = {
+    "vertical_load": ("gear", "static"),
+    "rolling_radius": ("dynamic", "static"),
+    "friction_limit": (1.0, "none"),
+    "wear_slip": ("abs", "signed", "positive"),
+}
+
+
+def pivot(frame, rows, columns, values="wear"):
+    """A grid's values as a 2-D array, rows and columns in ascending order."""
+    return frame.pivot_table(index=rows, columns=columns, values=values).to_numpy()
+
+
+def relative_error(ours, paper=TABLE3_WEAR):
+    """(ours - paper) / paper, cell by cell [-]."""
+    return (ours - paper) / paper
+
+
+def table3_config(switches):
+    model = "\n".join(
+        f"{key} = {value!r}".replace("'", '"') if isinstance(value, str) else f"{key} = {value}"
+        for key, value in switches.items()
+    )
+    speeds = ", ".join(str(v) for v in TABLE3_SPEEDS)
+    slips = ", ".join(str(s) for s in TABLE3_SLIPS)
+    return parse_config(
+        f"[model]\n{model}\n[sweep]\nslip_ratio = [{slips}]\ntouchdown_speed = [{speeds}]\n"
+    )
+
+
+def switch_ranking(workers=1):
+    """Every combination of the switches on the Table 3 grid, ranked by mean |error|.
+
+    77 points a combination: one process beats starting a pool 24 times.
+
+    Returns a list of dicts: the switches, mean and largest |relative error|,
+    and the static-wheel and pre-spun wear at 75.6 m/s.
+    """
+    rows = []
+    for combo in itertools.product(*SWITCHES.values()):
+        switches = dict(zip(SWITCHES, combo, strict=True))
+        wear = pivot(
+            sweep(table3_config(switches), workers=workers), "slip_ratio", "touchdown_speed"
+        )
+        error = np.abs(relative_error(wear))
+        rows.append(
+            dict(
+                switches,
+                mean_error=float(error.mean()),
+                max_error=float(error.max()),
+                static=float(wear[-1, 0]),
+                prespun=float(wear[0, 0]),
+            )
+        )
+    return sorted(rows, key=lambda r: r["mean_error"])
+
+
+def quadratic_fit(x, y):
+    """Least-squares ``y = a x^2 + b x + c``: ((a, b, c), R^2)."""
+    coeffs = np.polyfit(x, y, 2)
+    fitted = np.polyval(coeffs, x)
+    r2 = 1 - np.sum((y - fitted) ** 2) / np.sum((y - np.mean(y)) ** 2)
+    return tuple(float(c) for c in coeffs), float(r2)
+
+
+def elasticity(values, axis_values):
+    """Percent change of wear per percent change of the input, per row [-].
+
+    values: rows (slip ratios) x columns (the input's values). Central
+    differences of log wear against log input across the columns, averaged
+    over the columns: d ln V / d ln x.
+    """
+    logv = np.log(values)
+    logx = np.log(np.asarray(axis_values, dtype=float))
+    return np.gradient(logv, logx, axis=1).mean(axis=1)

@@ -1,0 +1,29 @@
+"""The paper's analysis: fits, sensitivities, comparisons (issue 4)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from spinup_cli.paper.analysis import elasticity, pivot, quadratic_fit, relative_error
+from spinup_cli.paper.reference import TABLE3_WEAR
+
+
+def test_quadratic_fit_recovers_a_quadratic():
+    x = np.linspace(0, 130, 11)
+    (a, b, c), r2 = quadratic_fit(x, 0.3 * x**2 - 90 * x + 8000)
+    assert (a, b, c) == pytest.approx((0.3, -90, 8000), rel=1e-9)
+    assert r2 == pytest.approx(1.0, abs=1e-12)
+    _, noisy = quadratic_fit(x, np.random.default_rng(0).normal(size=x.size))  # no trend
+    assert noisy < 0.5
+
+
+def test_elasticity_of_a_power_law_is_its_exponent():
+    x = np.array([2.0, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6])
+    values = np.vstack([3.0 * x**k for k in (0.5, 1.0, 2.0)])
+    assert elasticity(values, x) == pytest.approx([0.5, 1.0, 2.0], rel=1e-12)
+
+
+def test_relative_error_and_pivot():
+    frame = pd.DataFrame({"a": [0, 0, 1, 1], "b": [5, 6, 5, 6], "wear": [1.0, 2.0, 3.0, 4.0]})
+    assert pivot(frame, "a", "b").tolist() == [[1.0, 2.0], [3.0, 4.0]]
+    assert np.all(relative_error(TABLE3_WEAR * 1.1) == pytest.approx(0.1))
