@@ -41,7 +41,7 @@ clean:
 # ---- results: each output depends on its config and the code that makes it
 SOURCES := $(shell find src -name '*.py')
 
-results/table3.parquet: configs/table3.toml $(SOURCES) | $(STAMP)
+results/table3.parquet: configs/table3.toml $(SOURCES) $(STAMP)
 	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
 .PHONY: table3
@@ -53,25 +53,27 @@ table3: results/table3.parquet
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 
-# ---- the paper (issue 4): tables, figures, report; outputs are committed
+# ---- the paper (issue 4): tables, figures, report; outputs are committed.
+# The environment stamp is a prerequisite: a fresh set-up (or a changed
+# pyproject) rebuilds every output once, whatever mtimes git checked out.
 PAPER := $(BIN)/python -m spinup_cli.paper
 TABLES := results/table3.parquet results/table4.parquet
 FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png)
 
-results/table4.parquet: configs/table4.toml $(SOURCES) | $(STAMP)
+results/table4.parquet: configs/table4.toml $(SOURCES) $(STAMP)
 	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
 results/fig3.png results/fig6.png results/fig7.png results/fig8.png: \
-		configs/baseline.toml $(SOURCES) | $(STAMP)
+		configs/baseline.toml $(SOURCES) $(STAMP)
 	$(PAPER) $(basename $(notdir $@)) $@
 
-results/fig9.png: results/table3.parquet configs/baseline.toml $(SOURCES) | $(STAMP)
+results/fig9.png: results/table3.parquet configs/baseline.toml $(SOURCES) $(STAMP)
 	$(PAPER) fig9 $@ $<
 
-results/fig10.png: $(TABLES) configs/baseline.toml $(SOURCES) | $(STAMP)
+results/fig10.png: $(TABLES) configs/baseline.toml $(SOURCES) $(STAMP)
 	$(PAPER) fig10 $@ $(TABLES)
 
-results/REPORT.md: $(TABLES) configs/baseline.toml $(SOURCES) | $(STAMP)
+results/REPORT.md: $(TABLES) configs/baseline.toml $(SOURCES) $(STAMP)
 	$(PAPER) report $@ $(TABLES)
 
 .PHONY: tables figures report paper table4 fig3 fig6 fig7 fig8 fig9 fig10
