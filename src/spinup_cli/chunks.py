@@ -78,15 +78,14 @@ def solve_chunks(problem, grid, plan, chunks, workers):
     chunks = list(chunks)
     if not chunks:
         return
-    # Compile (or load) the kernels once here, so that the cache on disk is
-    # complete before any worker starts: workers load it, none compiles.
-    first = solve_chunk(problem, grid, plan, chunks[0])
-    yield chunks[0], first
-    rest = chunks[1:]
-    if workers == 1 or not rest:
-        for chunk in rest:
+    if workers == 1 or len(chunks) == 1:
+        for chunk in chunks:
             yield chunk, solve_chunk(problem, grid, plan, chunk)
         return
+    # Compile (or load) the kernels here on one point, so that the cache on
+    # disk is complete before any worker starts: workers load it, none compiles.
+    start, _ = plan.bounds(chunks[0])
+    solve_points(problem, *grid.points(start, start + 1))
     context = multiprocessing.get_context("spawn")
     pool = ProcessPoolExecutor(
         max_workers=workers,
@@ -95,7 +94,7 @@ def solve_chunks(problem, grid, plan, chunks, workers):
         initargs=(problem, grid, plan, os.getpid()),
     )
     pending = set()
-    queue = iter(rest)
+    queue = iter(chunks)
     try:
         for chunk in queue:
             pending.add(pool.submit(_solve_chunk_in_worker, chunk))
