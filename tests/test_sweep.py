@@ -4,9 +4,7 @@ import json
 import os
 import signal
 import subprocess
-import sys
 import time
-from pathlib import Path
 
 import pandas as pd
 import pyarrow.parquet as pq
@@ -18,6 +16,8 @@ from spinup_cli.config import parse_config
 from spinup_cli.landing import run_landing
 from spinup_cli.storage import read_metadata
 from spinup_cli.sweep import sweep
+
+from processes import alive, children, spinup, wait_for_chunks
 
 SMALL = """
 [solver]
@@ -31,10 +31,6 @@ sink_rate = [1.5, 2.5, 3.0]
 
 def invoke(*args):
     return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
-
-
-def spinup(*args, **kwargs):
-    return subprocess.Popen([sys.executable, "-m", "spinup_cli", *map(str, args)], **kwargs)
 
 
 def test_grid_order_and_values(write_config, tmp_path):
@@ -144,37 +140,6 @@ RESUMABLE = """
 slip_ratio = { start = 0.0, stop = 1.0, num = 40 }
 touchdown_speed = { start = 70.0, stop = 90.0, num = 40 }
 """  # 1600 points in 100 chunks of 16
-
-
-def wait_for_chunks(folder, count, proc, timeout=120):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if folder.exists() and len(list(folder.glob("chunk-*.parquet"))) >= count:
-            return
-        assert proc.poll() is None, "the sweep ended before it could be interrupted"
-        time.sleep(0.05)
-    raise AssertionError("no checkpoints appeared")
-
-
-def children(pid):
-    """Process ids whose parent is ``pid`` (Linux /proc)."""
-    found = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[1]) == pid:
-            found.append(int(stat.parent.name))
-    return found
-
-
-def alive(pid):
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
 
 
 def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):

@@ -1,5 +1,8 @@
 """Fan-out: a grid cut into chunks, the chunks solved over worker processes.
 
+:class:`LocalProcesses` is the local backend; :mod:`.cluster` provides the
+same interface on a Dask cluster, with the same chunks.
+
 Chunk boundaries depend on the grid alone, so the results are the same to the
 bit for any number of workers and however a sweep was interrupted. Each chunk
 is one call into compiled code. This module only computes: it imports no
@@ -12,6 +15,7 @@ import os
 import signal
 import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
 from .landing import solve_points
@@ -73,39 +77,74 @@ def solve_chunk(problem, grid, plan, chunk):
     return solve_points(problem, *grid.points(*plan.bounds(chunk)))
 
 
-def solve_chunks(problem, grid, plan, chunks, workers):
-    """Yield ``(chunk, columns)`` for each chunk, in completion order."""
-    chunks = list(chunks)
-    if not chunks:
-        return
-    if workers == 1 or len(chunks) == 1:
-        for chunk in chunks:
-            yield chunk, solve_chunk(problem, grid, plan, chunk)
-        return
-    # Compile (or load) the kernels here on one point, so that the cache on
-    # disk is complete before any worker starts: workers load it, none compiles.
-    start, _ = plan.bounds(chunks[0])
-    solve_points(problem, *grid.points(start, start + 1))
-    context = multiprocessing.get_context("spawn")
-    pool = ProcessPoolExecutor(
-        max_workers=workers,
-        mp_context=context,
-        initializer=_init_worker,
-        initargs=(problem, grid, plan, os.getpid()),
-    )
-    pending = set()
-    queue = iter(chunks)
-    try:
-        for chunk in queue:
-            pending.add(pool.submit(_solve_chunk_in_worker, chunk))
-            if len(pending) >= 2 * workers:
-                break
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                yield future.result()
-                nxt = next(queue, None)
-                if nxt is not None:
-                    pending.add(pool.submit(_solve_chunk_in_worker, nxt))
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+class BackendUnavailable(Exception):
+    """A backend that cannot take this sweep (unreachable, mismatched); nothing ran."""
+
+
+class ChunksLost(Exception):
+    """A backend that stopped part-way; the chunks it already yielded are good."""
+
+
+class LocalProcesses:
+    """Chunks solved on this machine: in this process, or over worker processes.
+
+    The backend interface, shared with :class:`spinup_cli.cluster.DaskCluster`:
+    ``open()`` (raises :class:`BackendUnavailable`), ``solve(problem, grid,
+    plan, chunks)`` yielding ``(chunk, columns)`` in completion order (raises
+    :class:`ChunksLost`), and ``close()``.
+    """
+
+    def __init__(self, workers=2):
+        self.workers = workers
+
+    def __str__(self):
+        return f"{self.workers} local worker process{'es' if self.workers > 1 else ''}"
+
+    def open(self):
+        return self
+
+    def close(self):
+        pass
+
+    def solve(self, problem, grid, plan, chunks):
+        chunks = list(chunks)
+        if not chunks:
+            return
+        if self.workers == 1 or len(chunks) == 1:
+            for chunk in chunks:
+                yield chunk, solve_chunk(problem, grid, plan, chunk)
+            return
+        try:
+            yield from self._fan_out(problem, grid, plan, chunks)
+        except BrokenProcessPool:
+            raise ChunksLost("a worker process died") from None
+
+    def _fan_out(self, problem, grid, plan, chunks):
+        workers = self.workers
+        # Compile (or load) the kernels here on one point, so that the cache on
+        # disk is complete before any worker starts: workers load it, none compiles.
+        start, _ = plan.bounds(chunks[0])
+        solve_points(problem, *grid.points(start, start + 1))
+        context = multiprocessing.get_context("spawn")
+        pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=context,
+            initializer=_init_worker,
+            initargs=(problem, grid, plan, os.getpid()),
+        )
+        pending = set()
+        queue = iter(chunks)
+        try:
+            for chunk in queue:
+                pending.add(pool.submit(_solve_chunk_in_worker, chunk))
+                if len(pending) >= 2 * workers:
+                    break
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in done:
+                    yield future.result()
+                    nxt = next(queue, None)
+                    if nxt is not None:
+                        pending.add(pool.submit(_solve_chunk_in_worker, nxt))
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)

@@ -2,7 +2,8 @@
 
 Exit status: 0 done; 1 the sweep ran but some points failed (marked in the
 output); 2 bad usage or a bad config, nothing run and nothing written;
-3 a sweep stopped early (a worker died), completed chunks kept for --resume;
+3 a sweep stopped early (a worker died, the Dask scheduler went away), completed
+chunks kept for --resume;
 130 interrupted (Ctrl-C or SIGTERM), completed chunks kept for --resume.
 
 Heavy modules (numba, pandas, pyarrow) are imported inside the commands that
@@ -163,6 +164,31 @@ def check(config_path, points):
         click.echo(f"  ... {grid.size - points} more")
 
 
+def _backend(workers, scheduler, scheduler_file):
+    """Local processes, or a Dask cluster; explicit options beat the environment."""
+    from click.core import ParameterSource
+
+    from .chunks import LocalProcesses
+
+    ctx = click.get_current_context()
+    from_env = ctx.get_parameter_source("scheduler") is ParameterSource.ENVIRONMENT
+    workers_given = ctx.get_parameter_source("workers") is ParameterSource.COMMANDLINE
+    if scheduler and from_env and (scheduler_file or workers_given):
+        scheduler = None  # DASK_SCHEDULER_ADDRESS yields to what the command line says
+    if scheduler and scheduler_file:
+        raise BadInput("--scheduler and --scheduler-file exclude each other; give one")
+    if (scheduler or scheduler_file) and workers_given:
+        raise BadInput(
+            "--workers and --scheduler/--scheduler-file exclude each other: --workers sets "
+            "local processes; a Dask cluster's workers are set where it is started"
+        )
+    if scheduler or scheduler_file:
+        from .cluster import DaskCluster
+
+        return DaskCluster(address=scheduler, scheduler_file=scheduler_file)
+    return LocalProcesses(workers)
+
+
 def _terminate_as_interrupt(signum, frame):
     raise KeyboardInterrupt
 
@@ -173,11 +199,28 @@ def _terminate_as_interrupt(signum, frame):
 @click.option(
     "--workers", type=click.IntRange(min=1), default=2, show_default=True, help="Worker processes."
 )
+@click.option(
+    "--scheduler",
+    metavar="ADDRESS",
+    envvar="DASK_SCHEDULER_ADDRESS",
+    help="Run the chunks on this Dask scheduler (tcp://HOST:8786) instead of local "
+    "processes; also read from DASK_SCHEDULER_ADDRESS. Needs spinup-cli[dask].",
+)
+@click.option(
+    "--scheduler-file",
+    type=click.Path(exists=True, dir_okay=False, path_type=Path),
+    help="Run on the Dask scheduler this file names (dask scheduler --scheduler-file).",
+)
 @click.option("--resume", is_flag=True, help="Continue an interrupted sweep of the same config.")
 @click.option("--force", is_flag=True, help="Replace an existing output and its checkpoints.")
 @click.option("--quiet", is_flag=True, help="No progress on stderr.")
-def sweep(config_path, output, workers, resume, force, quiet):
-    """Run every point of the config's grid into one Parquet file."""
+def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force, quiet):
+    """Run every point of the config's grid into one Parquet file.
+
+    Locally over --workers processes, or on a Dask cluster with --scheduler
+    or --scheduler-file; the file is the same to the bit either way.
+    """
+    backend = _backend(workers, scheduler, scheduler_file)
     config, text = _load(config_path)
     if config.sweep is None:
         raise BadInput(f"{config_path}: [sweep] is missing; add it with the axes to sweep")
@@ -198,7 +241,9 @@ def sweep(config_path, output, workers, resume, force, quiet):
         for signum in (signal.SIGINT, signal.SIGTERM)
     }
     try:
-        report = sweep_to_file(config, text, output, workers, resume, force, progress)
+        report = sweep_to_file(
+            config, text, output, resume=resume, force=force, progress=progress, backend=backend
+        )
     except SweepError as exc:
         raise BadInput(str(exc)) from None
     except SweepIncomplete as exc:
@@ -216,7 +261,8 @@ def sweep(config_path, output, workers, resume, force, quiet):
     if not quiet:
         click.echo(
             f"spinup: {report.points} points, {report.failures} failed, "
-            f"{report.wall_time:.1f} s, {report.rate:.0f} landings/s -> {report.output}",
+            f"{report.wall_time:.1f} s, {report.rate:.0f} landings/s on {report.backend} "
+            f"-> {report.output}",
             err=True,
         )
     if report.failures:

@@ -7,14 +7,13 @@ checkpoints -> Parquet. Resuming skips the chunks already checkpointed.
 
 import os
 import time
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 
 import pyarrow.parquet as pq
 
 from . import __version__
-from .chunks import ChunkPlan, solve_chunks
+from .chunks import BackendUnavailable, ChunkPlan, ChunksLost, LocalProcesses
 from .grid import Grid
 from .landing import Problem, output_columns
 from .progress import Silent
@@ -44,16 +43,19 @@ class SweepReport:
     wall_time: float  # s
     computed: int  # points integrated in this run (fewer after --resume)
     output: Path | None
+    backend: str = ""  # where the chunks ran, in words
 
     @property
     def rate(self):
         return self.computed / self.wall_time if self.wall_time > 0 else float("nan")
 
 
-def sweep(config, workers=2, progress=None):
+def sweep(config, workers=2, progress=None, backend=None):
     """Run a config's grid in memory; return a pandas DataFrame in grid order.
 
     config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
+    backend: where the chunks run (default ``LocalProcesses(workers)``; or a
+    :class:`spinup_cli.cluster.DaskCluster`).
     The same chunks and kernels as ``spinup sweep``, without a file.
     """
     import pandas as pd
@@ -66,11 +68,16 @@ def sweep(config, workers=2, progress=None):
     grid = Grid.from_config(config)
     plan = ChunkPlan.for_grid(grid)
     problem = Problem.from_config(config)
+    backend = backend or LocalProcesses(workers)
     results = {}
-    for chunk, columns in solve_chunks(problem, grid, plan, range(plan.count), workers):
-        results[chunk] = columns
-        progress.update(len(columns["status"]))
-    progress.close()
+    backend.open()
+    try:
+        for chunk, columns in backend.solve(problem, grid, plan, range(plan.count)):
+            results[chunk] = columns
+            progress.update(len(columns["status"]))
+    finally:
+        progress.close()
+        backend.close()
     names = output_columns(config)
     frames = [pd.DataFrame({n: results[c][n] for n in names}) for c in range(plan.count)]
     return pd.concat(frames, ignore_index=True)
@@ -88,8 +95,7 @@ def _manifest(config, plan):
 def _prepare(config, output, plan, resume, force):
     """Decide what may run; raise SweepError (nothing touched) if it may not.
 
-    Returns the checkpoints and the chunks already done, or None for those
-    when the output is already complete. With ``force``, old checkpoints go.
+    Returns the checkpoints and whether the output is already complete.
     """
     checkpoints = Checkpoints(output)
     digest = config.digest()
@@ -107,7 +113,7 @@ def _prepare(config, output, plan, resume, force):
                 f"{output} holds a sweep of a different config; "
                 "pass --force to replace it, or another --output"
             )
-        return checkpoints, None  # already complete
+        return checkpoints, True
     if checkpoints.exists() and not force:
         if not resume:
             raise SweepError(
@@ -132,48 +138,49 @@ def _prepare(config, output, plan, resume, force):
         raise SweepError(f"cannot create the output folder {parent}: {exc.strerror}") from None
     if not os.access(parent, os.W_OK | os.X_OK):
         raise SweepError(f"the output folder {parent} is not writable; choose another --output")
-    if force:
-        checkpoints.remove()
-    return checkpoints, checkpoints.done() if checkpoints.exists() else set()
+    return checkpoints, False
 
 
-def sweep_to_file(config, config_text, output, workers=2, resume=False, force=False, progress=None):
+def sweep_to_file(
+    config,
+    config_text,
+    output,
+    workers=2,
+    resume=False,
+    force=False,
+    progress=None,
+    backend=None,
+):
     """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
 
+    backend: where the chunks run (default ``LocalProcesses(workers)``).
     Raises :class:`SweepError` before anything runs when the sweep may not
-    start, and :class:`SweepIncomplete` (checkpoints kept) when it stops early.
-    KeyboardInterrupt propagates, the checkpoints kept likewise.
+    start (the backend included), and :class:`SweepIncomplete` (checkpoints
+    kept) when it stops early. KeyboardInterrupt propagates, the checkpoints
+    kept likewise.
     """
     started = time.monotonic()
     output = Path(output)
     grid = Grid.from_config(config)
     plan = ChunkPlan.for_grid(grid)
-    checkpoints, done = _prepare(config, output, plan, resume, force)
+    checkpoints, complete = _prepare(config, output, plan, resume, force)
     progress = progress or Silent()
-    if done is None:
+    if complete:
         failures = count_failures(pq.read_table(output, columns=["status"]))
         return SweepReport(grid.size, failures, time.monotonic() - started, 0, output)
-    checkpoints.start(_manifest(config, plan))
-    problem = Problem.from_config(config)
-    table_schema = schema(output_columns(config))
-    for chunk in done:
-        progress.update(plan.size(chunk))
-    todo = [c for c in range(plan.count) if c not in done]
-    computed = 0
+    backend = backend or LocalProcesses(workers)
     try:
-        for chunk, columns in solve_chunks(problem, grid, plan, todo, workers):
-            checkpoints.write_chunk(chunk, to_table(columns, table_schema))
-            computed += len(columns["status"])
-            progress.update(len(columns["status"]))
-    except BrokenProcessPool:
-        raise SweepIncomplete(
-            f"a worker process died; completed chunks are kept in {checkpoints.folder}: "
-            "rerun with --resume"
-        ) from None
+        backend.open()
+    except BackendUnavailable as exc:
+        raise SweepError(str(exc)) from None
+    where = str(backend)
+    try:
+        computed = _run_chunks(config, plan, grid, checkpoints, force, progress, backend)
     finally:
-        progress.close()
+        backend.close()
 
     failures = 0
+    table_schema = schema(output_columns(config))
     final_schema = table_schema.with_metadata(file_metadata(config, config_text))
 
     def tables():
@@ -185,4 +192,30 @@ def sweep_to_file(config, config_text, output, workers=2, resume=False, force=Fa
 
     assemble(output, tables(), final_schema)
     checkpoints.remove()
-    return SweepReport(grid.size, failures, time.monotonic() - started, computed, output)
+    return SweepReport(grid.size, failures, time.monotonic() - started, computed, output, where)
+
+
+def _run_chunks(config, plan, grid, checkpoints, force, progress, backend):
+    """Solve and checkpoint every chunk not yet done; return the points computed."""
+    if force:
+        checkpoints.remove()
+    done = checkpoints.done() if checkpoints.exists() else set()
+    checkpoints.start(_manifest(config, plan))
+    problem = Problem.from_config(config)
+    table_schema = schema(output_columns(config))
+    for chunk in done:
+        progress.update(plan.size(chunk))
+    todo = [c for c in range(plan.count) if c not in done]
+    computed = 0
+    try:
+        for chunk, columns in backend.solve(problem, grid, plan, todo):
+            checkpoints.write_chunk(chunk, to_table(columns, table_schema))
+            computed += len(columns["status"])
+            progress.update(len(columns["status"]))
+    except ChunksLost as exc:
+        raise SweepIncomplete(
+            f"{exc}; completed chunks are kept in {checkpoints.folder}: rerun with --resume"
+        ) from None
+    finally:
+        progress.close()
+    return computed

@@ -7,22 +7,12 @@ folder named by a hash of every source file the kernels are built from; any
 edit lands in a fresh folder. This must run before any function is decorated.
 """
 
-import hashlib
 import os
 from pathlib import Path
 
 import numba
 
-_PACKAGE = Path(__file__).resolve().parent.parent
-_SOURCES = sorted([*(_PACKAGE / "physics").glob("*.py"), *(_PACKAGE / "core").glob("*.py")])
-
-
-def _source_hash():
-    digest = hashlib.sha256(numba.__version__.encode())
-    for path in _SOURCES:
-        digest.update(path.name.encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
+from .sources import kernel_sources_hash
 
 
 def cache_root():
@@ -38,13 +28,15 @@ def cache_root():
     return Path(base) / "spinup_cli"
 
 
-CACHE_DIR = cache_root() / f"numba-{_source_hash()}"
+CACHE_DIR = cache_root() / f"numba-{kernel_sources_hash(salt=numba.__version__)}"
 numba.config.CACHE_DIR = str(CACHE_DIR)
 
 # error_model="numpy": a division by zero gives inf/NaN, which the integrator
 # reports as a failed point, instead of raising inside compiled code. No
 # fastmath: it would let the compiler assume NaN away and hide failures.
-jit = numba.njit(cache=True, error_model="numpy")
+# nogil: the kernels touch no Python object, so threads of one process (a Dask
+# worker with several threads) can run chunks at the same time.
+jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 # Helpers of the step loop are inlined into their callers in numba's own IR, so
 # that the array views passed between them cost no reference counting.
-inline = numba.njit(cache=True, error_model="numpy", inline="always")
+inline = numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")

@@ -1,0 +1,20 @@
+"""Which source files the compiled kernels are built from, and their digest.
+
+Importable without numba: a Dask client compares this digest with its workers'
+before a sweep (issue 6), and :mod:`._jit` names its cache folder by it.
+"""
+
+import hashlib
+from pathlib import Path
+
+_PACKAGE = Path(__file__).resolve().parent.parent
+SOURCES = sorted([*(_PACKAGE / "physics").glob("*.py"), *(_PACKAGE / "core").glob("*.py")])
+
+
+def kernel_sources_hash(salt=""):
+    """First 16 hex digits of a SHA-256 over ``salt`` and every kernel source."""
+    digest = hashlib.sha256(salt.encode())
+    for path in SOURCES:
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
