@@ -3,8 +3,9 @@
 Measures, on this machine and in this one process (or its children):
 (a) scipy solve_ivp RK45 on the same model (the test oracle's right-hand side),
 (b) the one-landing kernel, (c) the batched kernel on one core, by width,
-(d) `spinup sweep` end to end with 1 and 2 workers, plus the cold compile and
-CLI start-up. Writes results/BENCHMARKS.md. A benchmark, not a test: nothing
+(d) `spinup sweep` end to end with 1 and 2 workers, (e) the same sweep on a
+Dask LocalCluster of 2 worker processes (when Dask is installed), plus the
+cold compile and CLI start-up. Writes results/BENCHMARKS.md. A benchmark, not a test: nothing
 here asserts a time.
 """
 
@@ -81,6 +82,21 @@ def run(args, env=None):
     return time.perf_counter() - start
 
 
+def dask_sweep(config, out):
+    """Seconds for `spinup sweep --scheduler` on a running 2-process LocalCluster."""
+    try:
+        from distributed import LocalCluster
+    except ImportError:
+        return None
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        return run(
+            ["sweep", str(config), "--output", str(out), "--scheduler", cluster.scheduler_address]
+            + ["--quiet"]
+        )
+
+
 def sweep_config(folder, points):
     side = round(points**0.5)
     path = Path(folder) / "bench.toml"
@@ -116,6 +132,12 @@ def main():
             )
         for workers, t in sweeps.items():
             rows.append((f"(d) spinup sweep, {points} points, {workers} worker(s)", t / points))
+        on_dask = dask_sweep(config, Path(tmp) / "dask.parquet")
+        if on_dask is not None:
+            rows.append((f"(e) spinup sweep, {points} points, LocalCluster of 2", on_dask / points))
+            same = (Path(tmp) / "dask.parquet").read_bytes() == (
+                Path(tmp) / "w2.parquet"
+            ).read_bytes()
         cold_env = dict(os.environ, SPINUP_CACHE_DIR=str(Path(tmp) / "cold-cache"))
         cold = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
         warm = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
@@ -149,6 +171,16 @@ def main():
         f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
         f"- `spinup sweep`, 2 workers over 1 worker: {sweeps[1] / sweeps[2]:.2f}x "
         f"({points} points: {sweeps[1]:.1f} s and {sweeps[2]:.1f} s end to end)",
+        *(
+            [
+                f"- the same sweep on a Dask LocalCluster of 2 worker processes (1 thread "
+                f"each, started beforehand): {on_dask:.1f} s end to end, "
+                f"{sweeps[2] / on_dask:.2f}x the local 2-worker rate; file "
+                f"{'identical' if same else 'DIFFERENT'} to the local one"
+            ]
+            if on_dask is not None
+            else ["- Dask not installed: no LocalCluster row"]
+        ),
         "",
         "Start-up:",
         f"- cold `spinup run` with an empty kernel cache (compiles): {cold:.1f} s; "
