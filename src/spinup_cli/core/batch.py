@@ -27,6 +27,9 @@ from .dopri import (
     begin,
     control,
     error_norms,
+    record_spinup,
+    spinup_crossed,
+    tally,
 )
 from .rhs import STATE_SIZE
 
@@ -107,27 +110,17 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
             if k < 0:
                 continue
             s = solvers[solver_of[k]]
-            outcome, h_next = control(
-                err[lane], math.isfinite(check[lane]), lane, h[lane], retried[lane], s, counts
+            outcome, h_next, rejected, status = control(
+                err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s
             )
+            tally(counts, lane, rejected, status)
             finished = outcome == FAIL
             if not finished:
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
-                    accept(
-                        Y,
-                        Y_new,
-                        K,
-                        obs,
-                        lane,
-                        t[lane],
-                        h[lane],
-                        lane_speed[lane],
-                        p,
-                        stats,
-                        counts,
-                        S,
-                    )
+                    if spinup_crossed(stats, obs, lane):
+                        record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], p, stats, S)
+                    accept(Y, Y_new, K, obs, lane, stats, counts)
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
                     finished = not t[lane] < s.duration
                 h[lane] = h_next

@@ -225,17 +225,18 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
 
 
 @inline
-def control(err, finite, lane, h, retried, s, counts):
-    """Judge a lane's attempted step: ``(outcome, next step [s])``; failures go in counts.
+def control(err, finite, h, retried, s):
+    """Judge a lane's attempted step: ``(outcome, next step [s], rejected, status)``.
 
     err: the lane's error estimate from :func:`error_norms`; finite: whether
-    its new state and derivative are finite.
+    its new state and derivative are finite. ``rejected`` is 1 when the step
+    counts as rejected, ``status`` a failure code or STATUS_OK; :func:`tally`
+    books both. Scalars only, so that numba adds no reference counting here.
     """
     if s.method == METHOD_FIXED:
         if finite:
-            return ACCEPT, h
-        counts[lane, STATUS] = STATUS_NONFINITE
-        return FAIL, h
+            return ACCEPT, h, 0, STATUS_OK
+        return FAIL, h, 0, STATUS_NONFINITE
     if not finite:
         err = np.inf
     if err <= 1.0:
@@ -244,17 +245,23 @@ def control(err, finite, lane, h, retried, s, counts):
         # the costliest operation of the step, and it is the common case.
         reach = SAFETY * h / s.max_step
         if not retried and h * MAX_FACTOR >= s.max_step and err <= reach**5:
-            return ACCEPT, s.max_step
+            return ACCEPT, s.max_step, 0, STATUS_OK
         factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
         if retried:
             factor = min(1.0, factor)  # no growth straight after a rejection
-        return ACCEPT, min(h * factor, s.max_step)
-    counts[lane, REJECTED] += 1
+        return ACCEPT, min(h * factor, s.max_step), 0, STATUS_OK
     if h <= s.min_step:
-        counts[lane, STATUS] = STATUS_MIN_STEP if finite else STATUS_NONFINITE
-        return FAIL, h
+        return FAIL, h, 1, STATUS_MIN_STEP if finite else STATUS_NONFINITE
     shrink = max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT) if finite else MIN_FACTOR
-    return REJECT, max(h * shrink, s.min_step)
+    return REJECT, max(h * shrink, s.min_step), 1, STATUS_OK
+
+
+@inline
+def tally(counts, lane, rejected, status):
+    """Book what :func:`control` judged into the lane's counts."""
+    counts[lane, REJECTED] += rejected
+    if status != STATUS_OK:
+        counts[lane, STATUS] = status
 
 
 @inline
@@ -289,12 +296,28 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
 
 
 @inline
-def accept(Y, Y_new, K, obs, lane, t, h, speed, p, stats, counts, S):
-    """Take the lane's step: peaks and slip from the FSAL stage, spin-up, Y = Y_new."""
+def spinup_crossed(stats, obs, lane):
+    """Whether the lane's attempted step is the first to reach |λ| <= SPINUP_SLIP."""
+    return np.isnan(stats[lane, SPINUP_TIME]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP
+
+
+@inline
+def record_spinup(Y, K, lane, t, h, speed, p, stats, S):
+    """Locate the spin-up inside the lane's step, before :func:`accept` moves on."""
+    stats[lane, SPINUP_TIME] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
+
+
+@inline
+def accept(Y, Y_new, K, obs, lane, stats, counts):
+    """Take the lane's step: peaks from the FSAL stage, ``Y = Y_new``.
+
+    Straight-line on purpose, and the spin-up search kept out of it: numba
+    counts references to every array an inlined helper takes, and only
+    simple control flow lets it drop those atomic counts again. With the
+    bisection loop inside, they cost more than the whole step.
+    """
     counts[lane, STEPS] += 1
     observe(obs, lane, stats)
-    if np.isnan(stats[lane, SPINUP_TIME]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP:
-        stats[lane, SPINUP_TIME] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
     for i in range(STATE_SIZE):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
@@ -368,12 +391,17 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
             h[0] = s.duration - t
         attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs)
         error_norms(Y, Y_new, K, h, atol, rtol, err, check)
-        outcome, h_next = control(err[0], math.isfinite(check[0]), 0, h[0], retried, s, counts)
+        outcome, h_next, rejected, status = control(
+            err[0], math.isfinite(check[0]), h[0], retried, s
+        )
+        tally(counts, 0, rejected, status)
         if outcome == FAIL:
             break
         retried = outcome == REJECT
         if outcome == ACCEPT:
-            accept(Y, Y_new, K, obs, 0, t, h[0], speed, p, stats, counts, S)
+            if spinup_crossed(stats, obs, 0):
+                record_spinup(Y, K, 0, t, h[0], speed, p, stats, S)
+            accept(Y, Y_new, K, obs, 0, stats, counts)
             t = s.duration if last else t + h[0]
             if record:
                 history = record_row(history, rows, t, Y, speed, p)
