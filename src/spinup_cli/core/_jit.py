@@ -11,7 +11,10 @@ import os
 from pathlib import Path
 
 import numba
+from llvmlite import ir
+from numba.extending import intrinsic, overload, register_jitable
 
+from ..physics import elementary
 from .sources import kernel_sources_hash
 
 
@@ -40,3 +43,26 @@ jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 # Helpers of the step loop are inlined into their callers in numba's own IR, so
 # that the array views passed between them cost no reference counting.
 inline = numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")
+
+
+@intrinsic
+def _float_from_bits(typingctx, bits):
+    """The float64 whose IEEE-754 bits are the int64 ``bits``."""
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.DoubleType())
+
+    return numba.float64(numba.int64), codegen
+
+
+@overload(elementary.power_of_two, inline="always")
+def _power_of_two(k):
+    # A bit cast instead of libm's ldexp, which would stop vectorisation.
+    def build(k):
+        return _float_from_bits((k + 1023) << 52)
+
+    return build
+
+
+# Compiled code calls elementary.exp as written, with the power of two above.
+register_jitable(elementary.exp)

@@ -110,6 +110,28 @@ def evaluate_lane(S, lane, speed, p, out, obs):
 
 
 @inline
+def evaluate_lanes(S, speeds, p, out, obs):
+    """Derivatives at every lane's state ``S`` into ``out``; observables too.
+
+    The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
+    passed per lane, it vectorises and needs no reference counting. Lanes
+    that are idle compute on stale values, which is cheaper than asking.
+    """
+    for lane in range(S.shape[1]):
+        d0, d1, d2, d3, d4, load, slip, mu = rates(
+            S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], p
+        )
+        out[0, lane] = d0
+        out[1, lane] = d1
+        out[2, lane] = d2
+        out[3, lane] = d3
+        out[4, lane] = d4
+        obs[OBS_LOAD, lane] = load
+        obs[OBS_SLIP, lane] = slip
+        obs[OBS_MU, lane] = mu
+
+
+@inline
 def stage_lanes(Y, K, h, stage, out):
     """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated."""
     lanes = Y.shape[1]
@@ -126,17 +148,11 @@ def stage_lanes(Y, K, h, stage, out):
 
 @inline
 def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
-    """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result.
-
-    Lanes that are idle compute on stale values, which is cheaper than asking.
-    """
-    lanes = Y.shape[1]
+    """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result."""
     for stage in range(1, SOLUTION + 1):
         target = Y_new if stage == SOLUTION else S
         stage_lanes(Y, K, h, stage, target)
-        Ks = K[stage]
-        for lane in range(lanes):
-            evaluate_lane(target, lane, speeds[lane], p, Ks, obs)
+        evaluate_lanes(target, speeds, p, K[stage], obs)
 
 
 @inline

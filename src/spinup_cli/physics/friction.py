@@ -2,13 +2,16 @@
 
 import math
 
+from .elementary import exp
+
 
 def stribeck(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
     """Stribeck curve ``g(v_r) = μ_C + (μ_S - μ_C) exp(-|v_r / v_s|^0.5)`` [-].
 
     slip_vel [m/s], stribeck_velocity [m/s].
     """
-    return mu_coulomb + (mu_static - mu_coulomb) * math.exp(
+    # elementary.exp, not math.exp: it lets the kernels vectorise over lanes.
+    return mu_coulomb + (mu_static - mu_coulomb) * exp(
         -math.sqrt(abs(slip_vel / stribeck_velocity))
     )
 
