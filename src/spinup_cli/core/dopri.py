@@ -133,26 +133,37 @@ def evaluate_lanes(S, speeds, p, out, obs):
 
 @inline
 def stage_lanes(Y, K, h, stage, out):
-    """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated."""
-    lanes = Y.shape[1]
+    """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated.
+
+    Called with a literal ``stage``: the sum over j unrolls, stays in a
+    register, and the loop over lanes, innermost, vectorises.
+    """
     for i in range(STATE_SIZE):
-        for lane in range(lanes):
-            out[i, lane] = 0.0
-        for j in range(stage):
-            a = STAGES[stage, j]
-            for lane in range(lanes):
-                out[i, lane] += a * K[j, i, lane]
-        for lane in range(lanes):
-            out[i, lane] = Y[i, lane] + h[lane] * out[i, lane]
+        for lane in range(Y.shape[1]):
+            acc = 0.0
+            for j in range(stage):
+                acc += STAGES[stage, j] * K[j, i, lane]
+            out[i, lane] = Y[i, lane] + h[lane] * acc
 
 
 @inline
 def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
-    """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result."""
-    for stage in range(1, SOLUTION + 1):
-        target = Y_new if stage == SOLUTION else S
-        stage_lanes(Y, K, h, stage, target)
-        evaluate_lanes(target, speeds, p, K[stage], obs)
+    """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result.
+
+    Written out so that each stage number is a constant where it is used.
+    """
+    stage_lanes(Y, K, h, 1, S)
+    evaluate_lanes(S, speeds, p, K[1], obs)
+    stage_lanes(Y, K, h, 2, S)
+    evaluate_lanes(S, speeds, p, K[2], obs)
+    stage_lanes(Y, K, h, 3, S)
+    evaluate_lanes(S, speeds, p, K[3], obs)
+    stage_lanes(Y, K, h, 4, S)
+    evaluate_lanes(S, speeds, p, K[4], obs)
+    stage_lanes(Y, K, h, 5, S)
+    evaluate_lanes(S, speeds, p, K[5], obs)
+    stage_lanes(Y, K, h, SOLUTION, Y_new)
+    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], obs)
 
 
 @inline
