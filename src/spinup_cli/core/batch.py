@@ -84,7 +84,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                     K,
                     obs,
                     lane,
-                    speeds[queued],
+                    lane_speed,
                     sink_rates[queued],
                     omega0s[queued],
                     p,

@@ -94,30 +94,14 @@ OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
-def evaluate_lane(S, lane, speed, p, out, obs):
-    """Derivatives at state column ``S[:, lane]`` into ``out[:, lane]``; observables too."""
-    d0, d1, d2, d3, d4, load, slip, mu = rates(
-        S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, p
-    )
-    out[0, lane] = d0
-    out[1, lane] = d1
-    out[2, lane] = d2
-    out[3, lane] = d3
-    out[4, lane] = d4
-    obs[OBS_LOAD, lane] = load
-    obs[OBS_SLIP, lane] = slip
-    obs[OBS_MU, lane] = mu
-
-
-@inline
-def evaluate_lanes(S, speeds, p, out, obs):
-    """Derivatives at every lane's state ``S`` into ``out``; observables too.
+def evaluate_lanes(S, speeds, p, out, obs, first, stop):
+    """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too.
 
     The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
     passed per lane, it vectorises and needs no reference counting. Lanes
     that are idle compute on stale values, which is cheaper than asking.
     """
-    for lane in range(S.shape[1]):
+    for lane in range(first, stop):
         d0, d1, d2, d3, d4, load, slip, mu = rates(
             S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], p
         )
@@ -152,22 +136,23 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
 
     Written out so that each stage number is a constant where it is used.
     """
+    lanes = Y.shape[1]
     stage_lanes(Y, K, h, 1, S)
-    evaluate_lanes(S, speeds, p, K[1], obs)
+    evaluate_lanes(S, speeds, p, K[1], obs, 0, lanes)
     stage_lanes(Y, K, h, 2, S)
-    evaluate_lanes(S, speeds, p, K[2], obs)
+    evaluate_lanes(S, speeds, p, K[2], obs, 0, lanes)
     stage_lanes(Y, K, h, 3, S)
-    evaluate_lanes(S, speeds, p, K[3], obs)
+    evaluate_lanes(S, speeds, p, K[3], obs, 0, lanes)
     stage_lanes(Y, K, h, 4, S)
-    evaluate_lanes(S, speeds, p, K[4], obs)
+    evaluate_lanes(S, speeds, p, K[4], obs, 0, lanes)
     stage_lanes(Y, K, h, 5, S)
-    evaluate_lanes(S, speeds, p, K[5], obs)
+    evaluate_lanes(S, speeds, p, K[5], obs, 0, lanes)
     stage_lanes(Y, K, h, SOLUTION, Y_new)
-    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], obs)
+    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], obs, 0, lanes)
 
 
 @inline
-def initial_step(Y, K, lane, speed, p, s, S, obs):
+def initial_step(Y, K, lane, speeds, p, s, S, obs):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice).
 
     Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch.
@@ -184,7 +169,7 @@ def initial_step(Y, K, lane, speed, p, s, S, obs):
     h0 = min(h0, s.duration)
     for i in range(STATE_SIZE):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
-    evaluate_lane(S, lane, speed, p, K[1], obs)
+    evaluate_lanes(S, speeds, p, K[1], obs, lane, lane + 1)
     d2 = 0.0
     for i in range(STATE_SIZE):
         scale = s.atol + abs(Y[i, lane]) * s.rtol
@@ -205,13 +190,13 @@ def observe(obs, lane, stats):
 
 
 @inline
-def begin(Y, K, obs, lane, speed, sink_rate, omega0, p, s, stats, counts, S):
-    """Set up a landing at touchdown in ``lane``; return its first step [s]."""
+def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
+    """Set up a landing at touchdown in ``lane``, at ``speeds[lane]``; return its first step [s]."""
     for i in range(STATE_SIZE):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    evaluate_lane(Y, lane, speed, p, K[0], obs)
+    evaluate_lanes(Y, speeds, p, K[0], obs, lane, lane + 1)
     stats[lane, PEAK_LOAD] = -np.inf
     stats[lane, PEAK_FRICTION] = -np.inf
     observe(obs, lane, stats)
@@ -221,7 +206,7 @@ def begin(Y, K, obs, lane, speed, sink_rate, omega0, p, s, stats, counts, S):
     counts[lane, STATUS] = STATUS_OK
     if s.method == METHOD_FIXED:
         return s.step
-    h = initial_step(Y, K, lane, speed, p, s, S, obs)
+    h = initial_step(Y, K, lane, speeds, p, s, S, obs)
     return min(max(h, s.min_step), s.max_step)
 
 
@@ -406,7 +391,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0
 
-    h[0] = begin(Y, K, obs, 0, speed, sink_rate, omega0, p, s, stats, counts, S)
+    h[0] = begin(Y, K, obs, 0, speeds, sink_rate, omega0, p, s, stats, counts, S)
     t = 0.0
     if record:
         history = record_row(history, rows, t, Y, speed, p)
