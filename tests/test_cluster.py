@@ -76,6 +76,15 @@ def reference(tmp_path_factory):
     return files
 
 
+def refused(config, tmp_path, *args):
+    """Run a sweep that must be refused: exit 2, nothing written; return its message."""
+    out = tmp_path / "refused.parquet"
+    result = invoke("sweep", config, "--output", out, *args)
+    assert result.exit_code == 2, result.output
+    assert not out.exists() and not (tmp_path / "refused.parquet.partial").exists()
+    return result.output
+
+
 def worker_pids(address):
     with Client(address, set_as_default=False) as client:
         return client.run(os.getpid)
@@ -211,10 +220,7 @@ def test_conflicting_options_exit_2(cluster, reference, tmp_path, extra, message
     scheduler_file = tmp_path / "scheduler.json"
     scheduler_file.write_text(json.dumps({"address": cluster.scheduler_address}))
     extra = [a.format(file=scheduler_file) for a in extra]
-    out = tmp_path / "x.parquet"
-    result = invoke("sweep", config, "--output", out, "--scheduler", "tcp://127.0.0.1:1", *extra)
-    assert result.exit_code == 2 and message in result.output
-    assert not out.exists() and not (tmp_path / "x.parquet.partial").exists()
+    assert message in refused(config, tmp_path, "--scheduler", "tcp://127.0.0.1:1", *extra)
 
 
 def test_explicit_workers_beat_the_environment(reference, tmp_path):
@@ -226,41 +232,30 @@ def test_explicit_workers_beat_the_environment(reference, tmp_path):
     assert out.read_bytes() == local
 
 
-def test_unreachable_scheduler_exit_2(reference, tmp_path, monkeypatch):
+def test_unreachable_scheduler_exit_2(reference, tmp_path):
     import dask
 
     config, _ = reference["fast"]
-    out = tmp_path / "u.parquet"
     with dask.config.set({"distributed.comm.timeouts.connect": "1s"}):
-        result = invoke("sweep", config, "--output", out, "--scheduler", "tcp://127.0.0.1:1")
-    assert result.exit_code == 2
-    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:1" in result.output
-    assert not out.exists() and not (tmp_path / "u.parquet.partial").exists()
+        message = refused(config, tmp_path, "--scheduler", "tcp://127.0.0.1:1")
+    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:1" in message
 
 
 def test_without_dask_installed_exit_2_says_how(reference, tmp_path, monkeypatch):
     config, _ = reference["fast"]
     monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed fails
-    out = tmp_path / "n.parquet"
-    result = invoke("sweep", config, "--output", out, "--scheduler", "tcp://127.0.0.1:1")
-    assert result.exit_code == 2
-    assert "pip install 'spinup-cli[dask]'" in result.output
-    assert not out.exists() and not (tmp_path / "n.parquet.partial").exists()
+    message = refused(config, tmp_path, "--scheduler", "tcp://127.0.0.1:1")
+    assert "pip install 'spinup-cli[dask]'" in message
 
 
 def test_mismatched_workers_are_refused_before_anything_runs(cluster, reference, tmp_path):
     config, _ = reference["fast"]
-    out = tmp_path / "m.parquet"
     pretend = "import spinup_cli.cluster as c; c.__version__ = {!r}"
     with Client(cluster.scheduler_address, set_as_default=False) as client:
         client.run(exec, pretend.format("9.9.9"), {})
         try:
-            result = invoke(
-                "sweep", config, "--output", out, "--scheduler", cluster.scheduler_address
-            )
+            message = refused(config, tmp_path, "--scheduler", cluster.scheduler_address)
         finally:
             client.run(exec, pretend.format(__import__("spinup_cli").__version__), {})
-    assert result.exit_code == 2
-    assert "2 of 2 Dask workers run a different installation" in result.output
-    assert "spinup_cli 9.9.9" in result.output
-    assert not out.exists() and not (tmp_path / "m.parquet.partial").exists()
+    assert "2 of 2 Dask workers run a different installation" in message
+    assert "spinup_cli 9.9.9" in message
