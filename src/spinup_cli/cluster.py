@@ -23,9 +23,10 @@ from .chunks import BackendUnavailable, ChunksLost, solve_chunk
 
 INSTALL_HINT = "pip install 'spinup-cli[dask]'"
 WORKER_WAIT = 60.0  # s a sweep waits for a first worker to join the scheduler
-# The client logs a traceback of its own when the scheduler goes away; the sweep
-# says what happened and what to do in one line instead (exit status 3).
-_QUIETED_LOGGERS = ("distributed.client", "distributed.comm")
+# The client's parts log tracebacks of their own when the scheduler goes away;
+# the sweep says what happened and what to do in one line instead (exit 3).
+# distributed gives several of its loggers levels of their own, so each is set.
+_QUIETED = "distributed"
 
 
 class WorkerMismatch(Exception):
@@ -102,11 +103,12 @@ class DaskCluster:
                 f"{INSTALL_HINT}"
             ) from None
         where = self.address or f"the scheduler named in {self.scheduler_file}"
-        self._log_levels = {}
-        for name in _QUIETED_LOGGERS:
-            logger = logging.getLogger(name)
-            self._log_levels[name] = logger.level
-            logger.setLevel(logging.CRITICAL)
+        names = [_QUIETED] + [
+            n for n in logging.root.manager.loggerDict if n.startswith(_QUIETED + ".")
+        ]
+        self._log_levels = {n: logging.getLogger(n).level for n in names}
+        for name in names:
+            logging.getLogger(name).setLevel(logging.CRITICAL)
         try:
             self.client = distributed.Client(
                 address=self.address,
