@@ -118,6 +118,21 @@ def test_scheduler_file(cluster, reference, tmp_path):
     assert out.read_bytes() == local
 
 
+def test_failed_points_are_rows_on_a_cluster_too(cluster, tmp_path):
+    config = tmp_path / "failing.toml"
+    config.write_text(
+        '[model]\nvertical_load = "static"\nrolling_radius = "static"\nfriction_limit = "none"\n'
+        '[solver]\nmethod = "fixed"\nstep = 0.05\n[sweep]\nslip_ratio = [0.0, 1.0]\n'
+    )
+    out = tmp_path / "f.parquet"
+    result = invoke("sweep", config, "--output", out, "--scheduler", cluster.scheduler_address)
+    assert result.exit_code == 1 and "1 failed" in result.output
+    local = tmp_path / "l.parquet"
+    assert invoke("sweep", config, "--output", local, "--workers", 1).exit_code == 1
+    assert out.read_bytes() == local.read_bytes()
+    assert pd.read_parquet(out).status.tolist()[1].startswith("the state became non-finite")
+
+
 def test_worker_killed_mid_sweep_still_gives_the_local_file(reference, tmp_path):
     config, local = reference["slow"]
     out = tmp_path / "k.parquet"
