@@ -11,11 +11,13 @@ import pyarrow.parquet as pq
 import pytest
 from click.testing import CliRunner
 
+from spinup_cli import chunks
+from spinup_cli.chunks import LocalProcesses
 from spinup_cli.cli import main
-from spinup_cli.config import parse_config
+from spinup_cli.config import load_config, parse_config
 from spinup_cli.landing import run_landing
 from spinup_cli.storage import read_metadata
-from spinup_cli.sweep import sweep
+from spinup_cli.sweep import sweep, sweep_to_file
 
 from processes import alive, children, spinup, wait_for_chunks
 
@@ -56,15 +58,29 @@ def test_grid_order_and_values(write_config, tmp_path):
 
 def test_workers_give_identical_files(write_config, tmp_path):
     config = write_config(SMALL)
-    files = []
+    cli = tmp_path / "cli.parquet"
+    assert invoke("sweep", config, "--output", cli, "--quiet").exit_code == 0
+    loaded, text = load_config(config)
     for workers in (1, 2, 3):
+        # in_process_points=0: worker processes even for this small grid.
         out = tmp_path / f"w{workers}.parquet"
-        result = invoke("sweep", config, "--output", out, "--workers", workers, "--quiet")
-        assert result.exit_code == 0, result.output
-        files.append(out.read_bytes())
-    assert files[0] == files[1] == files[2]
-    frame = pd.read_parquet(tmp_path / "w1.parquet")
-    pd.testing.assert_frame_equal(frame, sweep(parse_config(SMALL), workers=2))
+        sweep_to_file(loaded, text, out, backend=LocalProcesses(workers, in_process_points=0))
+        assert out.read_bytes() == cli.read_bytes()
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(cli),
+        sweep(loaded, backend=LocalProcesses(2, in_process_points=0)),
+    )
+
+
+def test_small_grids_start_no_worker_processes(write_config, tmp_path, monkeypatch):
+    def no_pool(*args, **kwargs):
+        raise AssertionError("a worker pool was started for a small grid")
+
+    monkeypatch.setattr(chunks, "ProcessPoolExecutor", no_pool)
+    out = tmp_path / "s.parquet"
+    result = invoke("sweep", write_config(SMALL), "--output", out, "--workers", 2)
+    assert result.exit_code == 0, result.output
+    assert len(pd.read_parquet(out)) == 45
 
 
 def test_metadata_round_trip(write_config, tmp_path):
@@ -137,9 +153,9 @@ def test_bad_arguments_exit_2(write_config, tmp_path, setup, args, message):
 
 RESUMABLE = """
 [sweep]
-slip_ratio = { start = 0.0, stop = 1.0, num = 40 }
-touchdown_speed = { start = 70.0, stop = 90.0, num = 40 }
-"""  # 1600 points in 100 chunks of 16
+slip_ratio = { start = 0.0, stop = 1.0, num = 72 }
+touchdown_speed = { start = 70.0, stop = 90.0, num = 72 }
+"""  # 5184 points in 247 chunks of 21: enough that worker processes start
 
 
 def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
@@ -159,7 +175,7 @@ def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
     assert not any(alive(w) for w in workers)
     assert not out.exists()
     kept = len(list(partial.glob("chunk-*.parquet")))
-    assert 10 <= kept < 100
+    assert 10 <= kept < 247
     refused = invoke("sweep", config, "--output", out)
     assert refused.exit_code == 2 and "--resume" in refused.output
     other = write_config(RESUMABLE + "sink_rate = 2.5\n", "other.toml")

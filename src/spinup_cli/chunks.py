@@ -24,6 +24,10 @@ MAX_CHUNK_POINTS = 4096
 MIN_CHUNK_POINTS = 16
 TARGET_CHUNKS = 256
 PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
+# Fewer points than this are solved in this process whatever --workers says:
+# starting worker processes (about a second: imports, loading the kernels)
+# would cost more than sharing a fraction of a second of work saves.
+IN_PROCESS_POINTS = 5000
 
 
 @dataclass(frozen=True)
@@ -94,8 +98,9 @@ class LocalProcesses:
     :class:`ChunksLost`), and ``close()``.
     """
 
-    def __init__(self, workers=2):
+    def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS):
         self.workers = workers
+        self.in_process_points = in_process_points
 
     def __str__(self):
         return f"{self.workers} local worker process{'es' if self.workers > 1 else ''}"
@@ -110,7 +115,8 @@ class LocalProcesses:
         chunks = list(chunks)
         if not chunks:
             return
-        if self.workers == 1 or len(chunks) == 1:
+        points = sum(plan.size(chunk) for chunk in chunks)
+        if self.workers == 1 or len(chunks) == 1 or points < self.in_process_points:
             for chunk in chunks:
                 yield chunk, solve_chunk(problem, grid, plan, chunk)
             return

@@ -197,7 +197,11 @@ def _terminate_as_interrupt(signum, frame):
 @CONFIG
 @click.option("--output", type=click.Path(path_type=Path), help="Overrides [output] path.")
 @click.option(
-    "--workers", type=click.IntRange(min=1), default=2, show_default=True, help="Worker processes."
+    "--workers",
+    type=click.IntRange(min=1),
+    default=2,
+    show_default=True,
+    help="Worker processes (a grid under 5000 points runs in this process).",
 )
 @click.option(
     "--scheduler",
