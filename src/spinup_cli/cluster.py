@@ -46,10 +46,6 @@ def build_identity():
     }
 
 
-def _worker_identity(dask_worker=None):
-    return build_identity()
-
-
 def _solve_chunk_task(identity, payload, chunk):
     # A worker that joins after the up-front check is held to it here.
     mine = build_identity()
@@ -76,7 +72,7 @@ class DaskCluster:
 
     def __init__(self, address=None, scheduler_file=None, worker_wait=WORKER_WAIT):
         if (address is None) == (scheduler_file is None):
-            raise ValueError("give a scheduler address or a scheduler file, not both")
+            raise ValueError("give either a scheduler address or a scheduler file")
         self.address = address
         self.scheduler_file = scheduler_file
         self.worker_wait = worker_wait
@@ -138,7 +134,7 @@ class DaskCluster:
             ) from None
         self.identity = build_identity()
         try:
-            found = self.client.run(_worker_identity)
+            found = self.client.run(build_identity)
         except Exception as exc:  # noqa: BLE001 - a worker that cannot even import us
             raise BackendUnavailable(
                 f"the Dask workers cannot run spinup_cli ({type(exc).__name__}: {exc}); "
