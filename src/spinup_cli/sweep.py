@@ -56,7 +56,9 @@ def sweep(config, workers=2, progress=None, backend=None):
     config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
     backend: where the chunks run (default ``LocalProcesses(workers)``; or a
     :class:`spinup_cli.cluster.DaskCluster`).
-    The same chunks and kernels as ``spinup sweep``, without a file.
+    The same chunks and kernels as ``spinup sweep``, without a file. Raises
+    the backend's ``BackendUnavailable`` when it cannot start and
+    ``ChunksLost`` when it stops part-way (:mod:`.chunks`).
     """
     import pandas as pd
 
