@@ -41,7 +41,7 @@ clean:
 # ---- results: each output depends on its config and the code that makes it
 SOURCES := $(shell find src -name '*.py')
 
-results/table3.parquet: configs/table3.toml $(SOURCES) $(STAMP)
+results/table%.parquet: configs/table%.toml $(SOURCES) $(STAMP)
 	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
 .PHONY: table3
@@ -59,9 +59,6 @@ bench: $(STAMP)
 PAPER := $(BIN)/python -m spinup_cli.paper
 TABLES := results/table3.parquet results/table4.parquet
 FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png)
-
-results/table4.parquet: configs/table4.toml $(SOURCES) $(STAMP)
-	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
 results/fig3.png results/fig6.png results/fig7.png results/fig8.png: \
 		configs/baseline.toml $(SOURCES) $(STAMP)

@@ -147,7 +147,6 @@ def sweep_to_file(
     config,
     config_text,
     output,
-    workers=2,
     resume=False,
     force=False,
     progress=None,
@@ -155,7 +154,7 @@ def sweep_to_file(
 ):
     """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
 
-    backend: where the chunks run (default ``LocalProcesses(workers)``).
+    backend: where the chunks run (default ``LocalProcesses()``, 2 workers).
     Raises :class:`SweepError` before anything runs when the sweep may not
     start (the backend included), and :class:`SweepIncomplete` (checkpoints
     kept) when it stops early. KeyboardInterrupt propagates, the checkpoints
@@ -170,19 +169,21 @@ def sweep_to_file(
     if complete:
         failures = count_failures(pq.read_table(output, columns=["status"]))
         return SweepReport(grid.size, failures, time.monotonic() - started, 0, output)
-    backend = backend or LocalProcesses(workers)
+    backend = backend or LocalProcesses()
     try:
         backend.open()
     except BackendUnavailable as exc:
         raise SweepError(str(exc)) from None
     where = str(backend)
+    table_schema = schema(output_columns(config))
     try:
-        computed = _run_chunks(config, plan, grid, checkpoints, force, progress, backend)
+        computed = _run_chunks(
+            config, plan, grid, table_schema, checkpoints, force, progress, backend
+        )
     finally:
         backend.close()
 
     failures = 0
-    table_schema = schema(output_columns(config))
     final_schema = table_schema.with_metadata(file_metadata(config, config_text))
 
     def tables():
@@ -197,14 +198,13 @@ def sweep_to_file(
     return SweepReport(grid.size, failures, time.monotonic() - started, computed, output, where)
 
 
-def _run_chunks(config, plan, grid, checkpoints, force, progress, backend):
+def _run_chunks(config, plan, grid, table_schema, checkpoints, force, progress, backend):
     """Solve and checkpoint every chunk not yet done; return the points computed."""
     if force:
         checkpoints.remove()
     done = checkpoints.done() if checkpoints.exists() else set()
     checkpoints.start(_manifest(config, plan))
     problem = Problem.from_config(config)
-    table_schema = schema(output_columns(config))
     for chunk in done:
         progress.update(plan.size(chunk))
     todo = [c for c in range(plan.count) if c not in done]

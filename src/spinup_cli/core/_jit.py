@@ -40,8 +40,9 @@ numba.config.CACHE_DIR = str(CACHE_DIR)
 # nogil: the kernels touch no Python object, so threads of one process (a Dask
 # worker with several threads) can run chunks at the same time.
 jit = numba.njit(cache=True, error_model="numpy", nogil=True)
-# Helpers of the step loop are inlined into their callers in numba's own IR, so
-# that the array views passed between them cost no reference counting.
+# Helpers of the step loop are inlined into their callers in numba's own IR.
+# Arrays they take are still reference-counted (atomically) unless the helper's
+# control flow is simple: dopri.py keeps loops and rare branches out of them.
 inline = numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 

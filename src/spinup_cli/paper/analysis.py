@@ -39,10 +39,8 @@ def table3_config(switches):
     )
 
 
-def switch_ranking(workers=1):
+def switch_ranking():
     """Every combination of the switches on the Table 3 grid, ranked by mean |error|.
-
-    77 points a combination: one process beats starting a pool 24 times.
 
     Returns a list of dicts: the switches, mean and largest |relative error|,
     and the static-wheel and pre-spun wear at 75.6 m/s.
@@ -50,9 +48,7 @@ def switch_ranking(workers=1):
     rows = []
     for combo in itertools.product(*SWITCHES.values()):
         switches = dict(zip(SWITCHES, combo, strict=True))
-        wear = pivot(
-            sweep(table3_config(switches), workers=workers), "slip_ratio", "touchdown_speed"
-        )
+        wear = pivot(sweep(table3_config(switches)), "slip_ratio", "touchdown_speed")
         error = np.abs(relative_error(wear))
         rows.append(
             dict(

@@ -23,7 +23,7 @@ def _switches(row):
     return ", ".join(f"{k} = {row[k]}" for k in SWITCHES)
 
 
-def build(table3, table4, static_run, prespun_run, touchdown_load, workers=1):
+def build(table3, table4, static_run, prespun_run, touchdown_load):
     """The report's Markdown text.
 
     table3, table4: the sweep DataFrames of configs/table3.toml and table4.toml
@@ -35,7 +35,7 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, workers=1):
     wear4 = pivot(table4, "slip_ratio", "sink_rate")
     error = relative_error(wear3)
     worst = np.unravel_index(np.abs(error).argmax(), error.shape)
-    ranking = switch_ranking(workers)
+    ranking = switch_ranking()
     default = next(r for r in ranking if all(r[k] == v[0] for k, v in SWITCHES.items()))
     best = ranking[0]
     static = static_run.summary
