@@ -13,27 +13,90 @@ import math
 
 import numpy as np
 
-from ._jit import jit
+from ._jit import inline, jit
 from .dopri import (
     ACCEPT,
     FAIL,
+    OBS_LOAD,
+    OBS_MU,
     PEAK_FRICTION,
     PEAK_LOAD,
     REJECT,
+    REJECTED,
+    SOLUTION,
     SPINUP_TIME,
     STATUS,
+    STEPS,
     accept,
     attempt_lanes,
     begin,
     control,
     error_norms,
+    reaches_max_step,
     record_spinup,
     spinup_crossed,
     tally,
 )
 from .rhs import STATE_SIZE
+from .types import METHOD_FIXED
 
 DEFAULT_WIDTH = 32  # lanes; `make bench` measures the choice
+
+
+@inline
+def take_plain_steps(
+    Y,
+    Y_new,
+    K,
+    obs,
+    err,
+    check,
+    h,
+    t,
+    last,
+    retried,
+    point,
+    plain,
+    lane_fixed,
+    lane_max_step,
+    stats,
+    counts,
+):
+    """Take, in one vectorised pass, every lane's step that needs no decision.
+
+    A plain step is accepted and is not the last, crosses no spin-up and
+    leaves the step size at max_step (fixed step: at h): what
+    :func:`~.dopri.control` and :func:`~.dopri.accept` would do, computed by
+    the same expressions, as selects. At the paper's settings nearly every
+    step is plain; ``plain[lane]`` tells the scalar pass to skip the lane.
+    """
+    lanes = Y.shape[1]
+    for lane in range(lanes):
+        fixed = lane_fixed[lane]
+        grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
+        crossing = spinup_crossed(stats, obs, lane)
+        plain[lane] = (
+            (point[lane] >= 0)
+            & (~last[lane])
+            & math.isfinite(check[lane])
+            & (~crossing)
+            & (fixed | grows)
+        )
+    for i in range(STATE_SIZE):
+        for lane in range(lanes):
+            take = plain[lane]
+            Y[i, lane] = Y_new[i, lane] if take else Y[i, lane]
+            K[0, i, lane] = K[SOLUTION, i, lane] if take else K[0, i, lane]
+    for lane in range(lanes):
+        take = plain[lane]
+        load = max(stats[PEAK_LOAD, lane], obs[OBS_LOAD, lane])
+        mu = max(stats[PEAK_FRICTION, lane], abs(obs[OBS_MU, lane]))
+        stats[PEAK_LOAD, lane] = load if take else stats[PEAK_LOAD, lane]
+        stats[PEAK_FRICTION, lane] = mu if take else stats[PEAK_FRICTION, lane]
+        counts[STEPS, lane] += 1 if take else 0
+        t[lane] = t[lane] + h[lane] if take else t[lane]
+        grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
+        h[lane] = grown if take else h[lane]
 
 
 @jit
@@ -54,60 +117,89 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     S = np.zeros((STATE_SIZE, lanes))
     K = np.zeros((7, STATE_SIZE, lanes))
     obs = np.zeros((3, lanes))
-    stats = np.zeros((lanes, 3))
-    counts = np.zeros((lanes, 3), dtype=np.int64)
+    stats = np.zeros((3, lanes))
+    counts = np.zeros((3, lanes), dtype=np.int64)
+    # The solver settings of each lane's landing, as arrays the vectorised
+    # passes can read.
     lane_speed = np.ones(lanes)
     lane_atol = np.ones(lanes)
     lane_rtol = np.ones(lanes)
+    lane_duration = np.zeros(lanes)
+    lane_max_step = np.ones(lanes)
+    lane_fixed = np.zeros(lanes, dtype=np.bool_)
     err = np.zeros(lanes)
     check = np.zeros(lanes)
     t = np.zeros(lanes)
     h = np.zeros(lanes)
     last = np.zeros(lanes, dtype=np.bool_)
     retried = np.zeros(lanes, dtype=np.bool_)
+    plain = np.zeros(lanes, dtype=np.bool_)
     point = np.full(lanes, -1, dtype=np.int64)
 
     queued = 0
     active = 0
     while True:
-        # Refill: every idle lane takes the next landing in line.
-        for lane in range(lanes):
-            if point[lane] < 0 and queued < n:
-                point[lane] = queued
-                lane_speed[lane] = speeds[queued]
-                lane_atol[lane] = solvers[solver_of[queued]].atol
-                lane_rtol[lane] = solvers[solver_of[queued]].rtol
-                t[lane] = 0.0
-                retried[lane] = False
-                h[lane] = begin(
-                    Y,
-                    K,
-                    obs,
-                    lane,
-                    lane_speed,
-                    sink_rates[queued],
-                    omega0s[queued],
-                    p,
-                    solvers[solver_of[queued]],
-                    stats,
-                    counts,
-                    S,
-                )
-                queued += 1
-                active += 1
+        if active < lanes and queued < n:
+            # Refill: every idle lane takes the next landing in line.
+            for lane in range(lanes):
+                if point[lane] < 0 and queued < n:
+                    s = solvers[solver_of[queued]]
+                    point[lane] = queued
+                    lane_speed[lane] = speeds[queued]
+                    lane_atol[lane] = s.atol
+                    lane_rtol[lane] = s.rtol
+                    lane_duration[lane] = s.duration
+                    lane_max_step[lane] = s.max_step
+                    lane_fixed[lane] = s.method == METHOD_FIXED
+                    t[lane] = 0.0
+                    retried[lane] = False
+                    h[lane] = begin(
+                        Y,
+                        K,
+                        obs,
+                        lane,
+                        lane_speed,
+                        sink_rates[queued],
+                        omega0s[queued],
+                        p,
+                        s,
+                        stats,
+                        counts,
+                        S,
+                    )
+                    queued += 1
+                    active += 1
         if active == 0:
             break
+        # Idle lanes compute too, on stale values: cheaper than asking.
         for lane in range(lanes):
-            if point[lane] >= 0:
-                duration = solvers[solver_of[point[lane]]].duration
-                last[lane] = t[lane] + h[lane] >= duration
-                if last[lane]:
-                    h[lane] = duration - t[lane]
+            ends = t[lane] + h[lane] >= lane_duration[lane]
+            last[lane] = ends
+            h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
         attempt_lanes(Y, Y_new, K, h, lane_speed, p, S, obs)
         error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check)
+        take_plain_steps(
+            Y,
+            Y_new,
+            K,
+            obs,
+            err,
+            check,
+            h,
+            t,
+            last,
+            retried,
+            point,
+            plain,
+            lane_fixed,
+            lane_max_step,
+            stats,
+            counts,
+        )
+        # The rest, lane by lane: rejections, failures, spin-up, last steps.
         for lane in range(lanes):
             k = point[lane]
-            if k < 0:
+            if k < 0 or plain[lane]:
                 continue
             s = solvers[solver_of[k]]
             outcome, h_next, rejected, status = control(
@@ -126,11 +218,11 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                 h[lane] = h_next
             if finished:
                 real_out[k, 0] = Y[4, lane]
-                real_out[k, 1] = stats[lane, SPINUP_TIME]
-                real_out[k, 2] = stats[lane, PEAK_LOAD]
-                real_out[k, 3] = stats[lane, PEAK_FRICTION]
-                int_out[k, 0] = counts[lane, 0]
-                int_out[k, 1] = counts[lane, 1]
-                int_out[k, 2] = counts[lane, STATUS]
+                real_out[k, 1] = stats[SPINUP_TIME, lane]
+                real_out[k, 2] = stats[PEAK_LOAD, lane]
+                real_out[k, 3] = stats[PEAK_FRICTION, lane]
+                int_out[k, 0] = counts[STEPS, lane]
+                int_out[k, 1] = counts[REJECTED, lane]
+                int_out[k, 2] = counts[STATUS, lane]
                 point[lane] = -1
                 active -= 1

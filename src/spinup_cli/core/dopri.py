@@ -84,9 +84,10 @@ LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
 # Outcomes of one attempted step.
 ACCEPT, REJECT, FAIL = 0, 1, 2
 
-# Per-landing accumulators, a row per lane: stats (floats), counts (integers).
-# Helpers take the whole array and the lane: a row view per call costs more
-# than the arithmetic it carries.
+# Per-landing accumulators, a column per lane: stats (floats), counts
+# (integers). Helpers take the whole array and the lane: a view per call costs
+# more than the arithmetic it carries; lanes along the last axis let loops over
+# lanes vectorise.
 PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME = 0, 1, 2
 STEPS, REJECTED, STATUS = 0, 1, 2
 # Observables of the last evaluation, a column per lane (see rhs.rates).
@@ -185,8 +186,8 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
 @inline
 def observe(obs, lane, stats):
     """Fold the observables of the lane's last evaluation into its peaks."""
-    stats[lane, PEAK_LOAD] = max(stats[lane, PEAK_LOAD], obs[OBS_LOAD, lane])
-    stats[lane, PEAK_FRICTION] = max(stats[lane, PEAK_FRICTION], abs(obs[OBS_MU, lane]))
+    stats[PEAK_LOAD, lane] = max(stats[PEAK_LOAD, lane], obs[OBS_LOAD, lane])
+    stats[PEAK_FRICTION, lane] = max(stats[PEAK_FRICTION, lane], abs(obs[OBS_MU, lane]))
 
 
 @inline
@@ -197,13 +198,13 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
     evaluate_lanes(Y, speeds, p, K[0], obs, lane, lane + 1)
-    stats[lane, PEAK_LOAD] = -np.inf
-    stats[lane, PEAK_FRICTION] = -np.inf
+    stats[PEAK_LOAD, lane] = -np.inf
+    stats[PEAK_FRICTION, lane] = -np.inf
     observe(obs, lane, stats)
-    stats[lane, SPINUP_TIME] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
-    counts[lane, STEPS] = 0
-    counts[lane, REJECTED] = 0
-    counts[lane, STATUS] = STATUS_OK
+    stats[SPINUP_TIME, lane] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
+    counts[STEPS, lane] = 0
+    counts[REJECTED, lane] = 0
+    counts[STATUS, lane] = STATUS_OK
     if s.method == METHOD_FIXED:
         return s.step
     h = initial_step(Y, K, lane, speeds, p, s, S, obs)
@@ -237,6 +238,19 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
 
 
 @inline
+def reaches_max_step(err, h, max_step):
+    """Whether a step of size ``h`` [s] with error ``err <= 1`` grows to ``max_step`` [s].
+
+    The growth factor is cut to max_step whenever SAFETY err^(-1/5) >=
+    max_step / h, i.e. err <= (SAFETY h / max_step)^5: that needs no pow,
+    the costliest operation of the step, and at the paper's settings it is
+    the common case. Needs MAX_FACTOR h >= max_step as well.
+    """
+    reach = SAFETY * h / max_step
+    return (h * MAX_FACTOR >= max_step) & (err <= reach**5)
+
+
+@inline
 def control(err, finite, h, retried, s):
     """Judge a lane's attempted step: ``(outcome, next step [s], rejected, status)``.
 
@@ -252,11 +266,7 @@ def control(err, finite, h, retried, s):
     if not finite:
         err = np.inf
     if err <= 1.0:
-        # The growth that reaches max_step wins whenever SAFETY err^(-1/5) >=
-        # max_step / h, i.e. err <= (SAFETY h / max_step)^5: that needs no pow,
-        # the costliest operation of the step, and it is the common case.
-        reach = SAFETY * h / s.max_step
-        if not retried and h * MAX_FACTOR >= s.max_step and err <= reach**5:
+        if not retried and reaches_max_step(err, h, s.max_step):
             return ACCEPT, s.max_step, 0, STATUS_OK
         factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
         if retried:
@@ -271,9 +281,9 @@ def control(err, finite, h, retried, s):
 @inline
 def tally(counts, lane, rejected, status):
     """Book what :func:`control` judged into the lane's counts."""
-    counts[lane, REJECTED] += rejected
+    counts[REJECTED, lane] += rejected
     if status != STATUS_OK:
-        counts[lane, STATUS] = status
+        counts[STATUS, lane] = status
 
 
 @inline
@@ -310,13 +320,13 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
 @inline
 def spinup_crossed(stats, obs, lane):
     """Whether the lane's attempted step is the first to reach |λ| <= SPINUP_SLIP."""
-    return np.isnan(stats[lane, SPINUP_TIME]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP
+    return np.isnan(stats[SPINUP_TIME, lane]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP
 
 
 @inline
 def record_spinup(Y, K, lane, t, h, speed, p, stats, S):
     """Locate the spin-up inside the lane's step, before :func:`accept` moves on."""
-    stats[lane, SPINUP_TIME] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
+    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
 
 
 @inline
@@ -328,7 +338,7 @@ def accept(Y, Y_new, K, obs, lane, stats, counts):
     simple control flow lets it drop those atomic counts again. With the
     bisection loop inside, they cost more than the whole step.
     """
-    counts[lane, STEPS] += 1
+    counts[STEPS, lane] += 1
     observe(obs, lane, stats)
     for i in range(STATE_SIZE):
         Y[i, lane] = Y_new[i, lane]
@@ -385,8 +395,8 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
     rtol = np.full(1, s.rtol)
     err = np.empty(1)
     check = np.empty(1)
-    stats = np.empty((1, 3))
-    counts = np.zeros((1, 3), dtype=np.int64)
+    stats = np.empty((3, 1))
+    counts = np.zeros((3, 1), dtype=np.int64)
     capacity = int(min(s.duration / min(s.max_step, s.step), 1e6)) + 2 if record else 0
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0
@@ -419,4 +429,4 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
                 history = record_row(history, rows, t, Y, speed, p)
                 rows += 1
         h[0] = h_next
-    return stats[0], counts[0], history[:rows], Y[4, 0]
+    return stats[:, 0].copy(), counts[:, 0].copy(), history[:rows], Y[4, 0]

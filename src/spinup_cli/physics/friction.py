@@ -12,7 +12,7 @@ def stribeck(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
     """
     # elementary.exp, not math.exp: it lets the kernels vectorise over lanes.
     return mu_coulomb + (mu_static - mu_coulomb) * exp(
-        -math.sqrt(abs(slip_vel / stribeck_velocity))
+        -math.sqrt(abs(slip_vel) * (1.0 / stribeck_velocity))
     )
 
 

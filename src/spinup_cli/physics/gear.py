@@ -14,7 +14,7 @@ def strut_acceleration(strut, mass, gravity):
 
     strut: the strut force [N]; mass [kg]; gravity [m/s^2].
     """
-    return gravity - strut / mass
+    return gravity - strut * (1.0 / mass)
 
 
 def tire_load(strut, wheels):
@@ -23,7 +23,7 @@ def tire_load(strut, wheels):
     A tire cannot pull the runway up, so the load is clamped at zero (MODEL.md).
     strut: the strut force [N]; wheels: the number of main-gear wheels [-].
     """
-    load = strut / wheels
+    load = strut * (1.0 / wheels)
     return load if load > 0.0 else 0.0
 
 

@@ -7,7 +7,7 @@ def rolling_radius(load, radius, vertical_stiffness):
     The linear approximation of eq. 6 (Milwitzky et al. 1955), eqs. 3-8.
     load [N], radius: unloaded tire radius [m], vertical_stiffness [N/m].
     """
-    return radius - load / vertical_stiffness / 3.0
+    return radius - load * (1.0 / (3.0 * vertical_stiffness))
 
 
 def slip_velocity(speed, radius, wheel_speed):

@@ -18,4 +18,4 @@ def wheel_acceleration(friction_force, radius, inertia):
 
     friction_force [N], radius: rolling radius [m], inertia [kg m^2].
     """
-    return friction_force * radius / inertia
+    return friction_force * radius * (1.0 / inertia)
