@@ -62,3 +62,54 @@ def test_sweep_output_does_not_depend_on_width():
     for other in results[1:]:
         for name, column in results[0].items():
             assert np.array_equal(column, other[name]), name
+
+
+VECTOR_WIDTH_CHILD = """
+import sys
+import numpy as np
+import numba
+from spinup_cli.config import parse_config
+from spinup_cli.core.batch import integrate_points
+from spinup_cli.parameters import landing_model, solver_settings
+solvers = tuple(solver_settings(parse_config(text)) for text in {solvers!r})
+p = landing_model(parse_config('[model]\\nfriction_limit = "none"\\n'))
+rng = np.random.default_rng(11)
+n = 200
+which = rng.integers(0, len(solvers), n)
+speeds = rng.uniform(60, 100, n)
+sinks = rng.uniform(0.5, 3.0, n)
+omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
+real = np.empty((n, 4))
+ints = np.empty((n, 3), dtype=np.int64)
+integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, 64)
+np.save(sys.argv[1], np.concatenate([real.view(np.int64), ints], axis=1))
+print(numba.config.CPU_FEATURES or "")
+"""
+
+
+def test_results_do_not_depend_on_the_vector_width(tmp_path):
+    """512-bit vectors (core._jit.prefer_512_bit_vectors) against LLVM's 256-bit default."""
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
+    code = VECTOR_WIDTH_CHILD.format(solvers=SOLVERS)
+    runs = {}
+    for choice in ("1", "0"):
+        out = tmp_path / f"prefer512-{choice}.npy"
+        done = subprocess.run(
+            [sys.executable, "-c", code, str(out)],
+            env={**env, "SPINUP_PREFER_512_BIT": choice},
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        runs[choice] = (np.load(out), done.stdout.strip())
+    (wide, wide_features), (narrow, narrow_features) = runs["1"], runs["0"]
+    assert "-prefer-256-bit" not in narrow_features
+    import llvmlite.binding as llvm
+
+    if llvm.get_host_cpu_features().get("avx512f"):
+        assert wide_features.endswith("-prefer-256-bit")  # the choice did take effect
+    assert np.array_equal(wide, narrow)  # bit for bit, NaNs included (compared as integers)

@@ -40,7 +40,7 @@ from .dopri import (
 from .rhs import STATE_SIZE
 from .types import METHOD_FIXED
 
-DEFAULT_WIDTH = 32  # lanes; `make bench` measures the choice
+DEFAULT_WIDTH = 64  # lanes; `make bench` measures the choice
 
 
 @inline

@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from ._jit import inline, jit
-from .rhs import STATE_SIZE, contact, rates
+from .rhs import RHS_INPUTS, STATE_SIZE, contact, rates
 from .types import HISTORY_COLUMNS, METHOD_FIXED, STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 
 # Dormand & Prince (1980), the tableau of scipy's RK45 (its nodes c_s are not
@@ -117,17 +117,20 @@ def evaluate_lanes(S, speeds, p, out, obs, first, stop):
 
 
 @inline
-def stage_lanes(Y, K, h, stage, out):
+def stage_lanes(Y, K, h, stage, components, out):
     """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated.
 
-    Called with a literal ``stage``: the sum over j unrolls, stays in a
-    register, and the loop over lanes, innermost, vectorises.
+    Called with literal ``stage`` and ``components``: the sum over j unrolls,
+    stays in a register and skips the zero weights (b_2 = 0), and the loop
+    over lanes, innermost, vectorises. Stages 2-6 form the first
+    RHS_INPUTS components only: the wear V_N is no input of the right-hand side.
     """
-    for i in range(STATE_SIZE):
+    for i in range(components):
         for lane in range(Y.shape[1]):
-            acc = 0.0
-            for j in range(stage):
-                acc += STAGES[stage, j] * K[j, i, lane]
+            acc = STAGES[stage, 0] * K[0, i, lane]
+            for j in range(1, stage):
+                if STAGES[stage, j] != 0.0:
+                    acc += STAGES[stage, j] * K[j, i, lane]
             out[i, lane] = Y[i, lane] + h[lane] * acc
 
 
@@ -138,17 +141,17 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
     Written out so that each stage number is a constant where it is used.
     """
     lanes = Y.shape[1]
-    stage_lanes(Y, K, h, 1, S)
+    stage_lanes(Y, K, h, 1, RHS_INPUTS, S)
     evaluate_lanes(S, speeds, p, K[1], obs, 0, lanes)
-    stage_lanes(Y, K, h, 2, S)
+    stage_lanes(Y, K, h, 2, RHS_INPUTS, S)
     evaluate_lanes(S, speeds, p, K[2], obs, 0, lanes)
-    stage_lanes(Y, K, h, 3, S)
+    stage_lanes(Y, K, h, 3, RHS_INPUTS, S)
     evaluate_lanes(S, speeds, p, K[3], obs, 0, lanes)
-    stage_lanes(Y, K, h, 4, S)
+    stage_lanes(Y, K, h, 4, RHS_INPUTS, S)
     evaluate_lanes(S, speeds, p, K[4], obs, 0, lanes)
-    stage_lanes(Y, K, h, 5, S)
+    stage_lanes(Y, K, h, 5, RHS_INPUTS, S)
     evaluate_lanes(S, speeds, p, K[5], obs, 0, lanes)
-    stage_lanes(Y, K, h, SOLUTION, Y_new)
+    stage_lanes(Y, K, h, SOLUTION, STATE_SIZE, Y_new)
     evaluate_lanes(Y_new, speeds, p, K[SOLUTION], obs, 0, lanes)
 
 
@@ -216,25 +219,23 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
     """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
 
     ``check[lane]`` sums the new state and its derivative: it is finite only if
-    all of them are (NaN and inf propagate). A loop over lanes, innermost, so
-    that the compiler vectorises it.
+    all of them are (NaN and inf propagate). One loop over lanes, the
+    components and stages unrolled inside it, the zero weight of K_2 skipped.
     """
-    lanes = Y.shape[1]
-    for lane in range(lanes):
-        err[lane] = 0.0
-        check[lane] = 0.0
-    for i in range(STATE_SIZE):
-        for lane in range(lanes):
-            check[lane] += Y_new[i, lane] + K[SOLUTION, i, lane]
-        for lane in range(lanes):
-            acc = 0.0
-            for j in range(7):
-                acc += ERROR[j] * K[j, i, lane]
+    for lane in range(Y.shape[1]):
+        total = 0.0
+        sum_sq = 0.0
+        for i in range(STATE_SIZE):
+            total += Y_new[i, lane] + K[SOLUTION, i, lane]
+            acc = ERROR[0] * K[0, i, lane]
+            for j in range(1, 7):
+                if ERROR[j] != 0.0:
+                    acc += ERROR[j] * K[j, i, lane]
             scale = atol[lane] + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
             e = h[lane] * acc / scale
-            err[lane] += e * e
-    for lane in range(lanes):
-        err[lane] = math.sqrt(err[lane] / STATE_SIZE)
+            sum_sq += e * e
+        check[lane] = total
+        err[lane] = math.sqrt(sum_sq / STATE_SIZE)
 
 
 @inline

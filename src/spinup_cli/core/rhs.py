@@ -9,6 +9,7 @@ from ._jit import inline
 from .types import LOAD_GEAR, RADIUS_DYNAMIC
 
 STATE_SIZE = 5
+RHS_INPUTS = 4  # the wear V_N, last, is no input of the right-hand side
 
 strut_force = inline(gear.strut_force)
 strut_acceleration = inline(gear.strut_acceleration)
