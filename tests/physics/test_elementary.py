@@ -72,3 +72,16 @@ def test_subnormal_results_within_one_subnormal_step():
     out = np.empty_like(x)
     compiled_exp(x, out)
     assert np.abs(out - np.exp(x)).max() <= 2 * 5e-324 + 1e-16 * np.exp(x).max()
+
+
+def test_overflow_and_underflow_thresholds_as_libm():
+    """No select guards the limits: the clamp to [-746, 710] must get them right."""
+    x = np.concatenate([np.linspace(709.0, 712.0, 30001), np.linspace(-747.0, -744.0, 30001)])
+    out = np.empty_like(x)
+    compiled_exp(x, out)
+    with np.errstate(over="ignore"):
+        expected = np.exp(x)
+    assert np.array_equal(np.isinf(out), np.isinf(expected))
+    assert np.array_equal(out == 0.0, expected == 0.0)
+    normal = np.isfinite(expected) & (expected > 1e-300)
+    assert ulps(out[normal], expected[normal]).max() <= 1.0

@@ -17,8 +17,9 @@ LOG2E = 1.4426950408889634  # 1 / ln 2
 # ln 2 in two parts (fdlibm): k LN2_HI is exact for |k| < 2^11.
 LN2_HI = 6.93147180369123816490e-01
 LN2_LO = 1.90821492927058770002e-10
-OVERFLOW = 709.782712893384  # above: e^x > the largest double
-UNDERFLOW = -745.1332191019412  # below: e^x < half the smallest subnormal
+# The argument is clamped to [-746, 710]: e^-746 rounds to 0 and e^710 to inf
+# by themselves, so no select is needed for underflow and overflow.
+LOWEST, HIGHEST = -746.0, 710.0
 # fdlibm's Remez coefficients: R(r^2) = r^2 P1 + r^4 P2 + ... ~ r (e^r + 1) / (e^r - 1) - 2.
 P1 = 1.66666666666666019037e-01
 P2 = -2.77777777770155933842e-03
@@ -33,9 +34,9 @@ def power_of_two(k):
 
 
 def exp(x):
-    """``e^x`` [-] to within 1 ulp of libm; inf above OVERFLOW, 0 below UNDERFLOW, NaN kept."""
+    """``e^x`` [-] to within 1 ulp of libm; inf and 0 where libm's overflows and underflows, NaN kept."""
     safe = x if x == x else 0.0  # NaN: compute on 0, return x at the end
-    clamped = min(max(safe, -746.0), 710.0)
+    clamped = min(max(safe, LOWEST), HIGHEST)
     k = math.floor(clamped * LOG2E + 0.5)
     hi = clamped - k * LN2_HI
     lo = k * LN2_LO
@@ -46,6 +47,4 @@ def exp(x):
     # 2^k as two factors, so that each stays a normal number down to 2^-1075.
     half = k >> 1
     value = poly * power_of_two(half) * power_of_two(k - half)
-    value = math.inf if x > OVERFLOW else value
-    value = 0.0 if x < UNDERFLOW else value
     return value if x == x else x
