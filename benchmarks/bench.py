@@ -76,6 +76,37 @@ def batched(problem, grid, width):
     return best_of(3, lambda: solve_points(problem, *points, width=width)) / grid.size
 
 
+NARROW_CHILD = """
+import sys
+sys.path.insert(0, {bench!r})
+import bench
+from spinup_cli.config import parse_config
+from spinup_cli.grid import Grid
+from spinup_cli.landing import Problem
+paper = parse_config({text!r})
+print(bench.batched(Problem.from_config(paper), Grid.from_config(paper), {width}))
+"""
+
+
+def batched_256_bit(text, width):
+    """The batched kernel in a child process with LLVM's 256-bit vector default."""
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
+    code = NARROW_CHILD.format(bench=str(ROOT / "benchmarks"), text=text, width=width)
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        env={**env, "SPINUP_PREFER_512_BIT": "0"},
+        check=True,
+        capture_output=True,
+        text=True,
+    )
+    return float(done.stdout.split()[-1])
+
+
+def vector_width():
+    features = numba.config.CPU_FEATURES or ""
+    return "512-bit (AVX-512)" if features.endswith("-prefer-256-bit") else "LLVM's default"
+
+
 def run(args, env=None):
     start = time.perf_counter()
     subprocess.run(SPINUP + args, check=True, capture_output=True, env=env)
@@ -108,19 +139,23 @@ def sweep_config(folder, points):
 
 
 def main():
-    paper = parse_config(
+    paper_text = (
         "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 40 }\n"
         "touchdown_speed = { start = 70.0, stop = 90.0, num = 50 }\n"
     )
+    paper = parse_config(paper_text)
     problem, grid = Problem.from_config(paper), Grid.from_config(paper)
     rows = []
     t_scipy = scipy_rk45()
     rows.append(("(a) scipy solve_ivp RK45, one landing", t_scipy))
     t_one = one_landing(problem)
     rows.append(("(b) one-landing kernel", t_one))
-    widths = {w: batched(problem, grid, w) for w in (1, 4, 8, 16, 32, 64)}
+    widths = {w: batched(problem, grid, w) for w in (1, 4, 8, 16, 32, 64, 128)}
     for w, t in widths.items():
         rows.append((f"(c) batched kernel, one core, width {w}", t))
+    if vector_width() != "LLVM's default":
+        narrow = batched_256_bit(paper_text, 64)
+        rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
 
     with tempfile.TemporaryDirectory() as tmp:
         config, points = sweep_config(tmp, SWEEP_POINTS)
@@ -157,6 +192,7 @@ def main():
         f"{os.cpu_count()} cores, {platform.system()} {platform.release()}",
         f"- versions: Python {platform.python_version()}, numpy {np.__version__}, "
         f"numba {numba.__version__}, scipy {scipy.__version__}, spinup {spinup_cli.__version__}",
+        f"- vectors: {vector_width()} (spinup_cli.core._jit.prefer_512_bit_vectors)",
         "",
         "| what | per landing | vs scipy |",
         "|---|---|---|",
