@@ -19,6 +19,7 @@ from .dopri import (
     FAIL,
     OBS_LOAD,
     OBS_MU,
+    OBS_SLIP,
     PEAK_FRICTION,
     PEAK_LOAD,
     REJECT,
@@ -69,12 +70,15 @@ def take_plain_steps(
     :func:`~.dopri.control` and :func:`~.dopri.accept` would do, computed by
     the same expressions, as selects. At the paper's settings nearly every
     step is plain; ``plain[lane]`` tells the scalar pass to skip the lane.
+    Returns how many busy lanes are not plain: when none, there is no
+    scalar pass.
     """
     lanes = Y.shape[1]
+    others = 0
     for lane in range(lanes):
         fixed = lane_fixed[lane]
         grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
-        crossing = spinup_crossed(stats, obs, lane)
+        crossing = spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane])
         plain[lane] = (
             (point[lane] >= 0)
             & (~last[lane])
@@ -82,6 +86,7 @@ def take_plain_steps(
             & (~crossing)
             & (fixed | grows)
         )
+        others += (point[lane] >= 0) & (~plain[lane])
     for i in range(STATE_SIZE):
         for lane in range(lanes):
             take = plain[lane]
@@ -97,6 +102,7 @@ def take_plain_steps(
         t[lane] = t[lane] + h[lane] if take else t[lane]
         grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
         h[lane] = grown if take else h[lane]
+    return others
 
 
 @jit
@@ -178,7 +184,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
             h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
         attempt_lanes(Y, Y_new, K, h, lane_speed, p, S, obs)
         error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check)
-        take_plain_steps(
+        if not take_plain_steps(
             Y,
             Y_new,
             K,
@@ -195,7 +201,8 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
             lane_max_step,
             stats,
             counts,
-        )
+        ):
+            continue
         # The rest, lane by lane: rejections, failures, spin-up, last steps.
         for lane in range(lanes):
             k = point[lane]
@@ -210,7 +217,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
             if not finished:
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
-                    if spinup_crossed(stats, obs, lane):
+                    if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
                         record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], p, stats, S)
                     accept(Y, Y_new, K, obs, lane, stats, counts)
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]

@@ -319,9 +319,13 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
 
 
 @inline
-def spinup_crossed(stats, obs, lane):
-    """Whether the lane's attempted step is the first to reach |λ| <= SPINUP_SLIP."""
-    return np.isnan(stats[SPINUP_TIME, lane]) and abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP
+def spinup_crossed(spinup_time, slip):
+    """Whether a step ending at slip ratio ``slip`` [-] is the first to reach |λ| <= SPINUP_SLIP.
+
+    spinup_time [s]: the lane's spin-up time so far, NaN before spin-up.
+    Scalars only: with arrays, numba would count references in every lane.
+    """
+    return np.isnan(spinup_time) & (abs(slip) <= SPINUP_SLIP)
 
 
 @inline
@@ -422,7 +426,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
             break
         retried = outcome == REJECT
         if outcome == ACCEPT:
-            if spinup_crossed(stats, obs, 0):
+            if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
                 record_spinup(Y, K, 0, t, h[0], speed, p, stats, S)
             accept(Y, Y_new, K, obs, 0, stats, counts)
             t = s.duration if last else t + h[0]

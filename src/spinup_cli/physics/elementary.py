@@ -34,7 +34,7 @@ def power_of_two(k):
 
 
 def exp(x):
-    """``e^x`` [-] to within 1 ulp of libm; inf and 0 where libm's overflows and underflows, NaN kept."""
+    """``e^x`` [-] within 1 ulp of libm; inf and 0 where libm overflows and underflows; NaN kept."""
     safe = x if x == x else 0.0  # NaN: compute on 0, return x at the end
     clamped = min(max(safe, LOWEST), HIGHEST)
     k = math.floor(clamped * LOG2E + 0.5)
