@@ -95,12 +95,14 @@ OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
-def evaluate_lanes(S, speeds, p, out, obs, first, stop):
-    """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too.
+def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
+    """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too if ``observed``.
 
     The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
     passed per lane, it vectorises and needs no reference counting. Lanes
     that are idle compute on stale values, which is cheaper than asking.
+    ``observed``, a literal, is true where the observables are read: at
+    touchdown and at the end of a step (FSAL).
     """
     for lane in range(first, stop):
         d0, d1, d2, d3, d4, load, slip, mu = rates(
@@ -111,9 +113,10 @@ def evaluate_lanes(S, speeds, p, out, obs, first, stop):
         out[2, lane] = d2
         out[3, lane] = d3
         out[4, lane] = d4
-        obs[OBS_LOAD, lane] = load
-        obs[OBS_SLIP, lane] = slip
-        obs[OBS_MU, lane] = mu
+        if observed:
+            obs[OBS_LOAD, lane] = load
+            obs[OBS_SLIP, lane] = slip
+            obs[OBS_MU, lane] = mu
 
 
 @inline
@@ -142,17 +145,17 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
     """
     lanes = Y.shape[1]
     stage_lanes(Y, K, h, 1, RHS_INPUTS, S)
-    evaluate_lanes(S, speeds, p, K[1], obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[1], False, obs, 0, lanes)
     stage_lanes(Y, K, h, 2, RHS_INPUTS, S)
-    evaluate_lanes(S, speeds, p, K[2], obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[2], False, obs, 0, lanes)
     stage_lanes(Y, K, h, 3, RHS_INPUTS, S)
-    evaluate_lanes(S, speeds, p, K[3], obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[3], False, obs, 0, lanes)
     stage_lanes(Y, K, h, 4, RHS_INPUTS, S)
-    evaluate_lanes(S, speeds, p, K[4], obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[4], False, obs, 0, lanes)
     stage_lanes(Y, K, h, 5, RHS_INPUTS, S)
-    evaluate_lanes(S, speeds, p, K[5], obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[5], False, obs, 0, lanes)
     stage_lanes(Y, K, h, SOLUTION, STATE_SIZE, Y_new)
-    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], obs, 0, lanes)
+    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], True, obs, 0, lanes)
 
 
 @inline
@@ -173,7 +176,7 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
     h0 = min(h0, s.duration)
     for i in range(STATE_SIZE):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
-    evaluate_lanes(S, speeds, p, K[1], obs, lane, lane + 1)
+    evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1)
     d2 = 0.0
     for i in range(STATE_SIZE):
         scale = s.atol + abs(Y[i, lane]) * s.rtol
@@ -200,7 +203,7 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    evaluate_lanes(Y, speeds, p, K[0], obs, lane, lane + 1)
+    evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
     stats[PEAK_LOAD, lane] = -np.inf
     stats[PEAK_FRICTION, lane] = -np.inf
     observe(obs, lane, stats)
