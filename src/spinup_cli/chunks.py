@@ -18,10 +18,14 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
+from .core.types import DEFAULT_WIDTH
 from .landing import solve_points
 
-MAX_CHUNK_POINTS = 4096
-MIN_CHUNK_POINTS = 16
+# Chunk sizes are whole batches of the kernel's lanes: at the paper's settings
+# all lanes finish together, so a chunk's last, partly filled batch would cost
+# as much as a full one (13 % of a 100 000-point sweep at 390-point chunks).
+MAX_CHUNK_POINTS = 64 * DEFAULT_WIDTH
+MIN_CHUNK_POINTS = DEFAULT_WIDTH
 TARGET_CHUNKS = 256
 PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
 # Fewer points than this are solved in this process whatever --workers says:
@@ -39,8 +43,8 @@ class ChunkPlan:
 
     @classmethod
     def for_grid(cls, grid):
-        size = min(MAX_CHUNK_POINTS, max(MIN_CHUNK_POINTS, math.ceil(grid.size / TARGET_CHUNKS)))
-        return cls(grid.size, size)
+        size = math.ceil(grid.size / TARGET_CHUNKS / DEFAULT_WIDTH) * DEFAULT_WIDTH
+        return cls(grid.size, min(MAX_CHUNK_POINTS, max(MIN_CHUNK_POINTS, size)))
 
     @property
     def count(self):

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core.types import HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
+from .core.types import DEFAULT_WIDTH, HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
 from .parameters import derived_values, landing_model, solver_settings
 from .physics.tire import initial_wheel_speed
 from .physics.wear import wear_volume
@@ -78,7 +78,7 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
     width: lanes of the batched kernel (results do not depend on it).
     Returns a dict of numpy arrays keyed by the sweep column names.
     """
-    from .core.batch import DEFAULT_WIDTH, integrate_points  # compiled on first use
+    from .core.batch import integrate_points  # compiled on first use
 
     slip_ratio = np.ascontiguousarray(slip_ratio, dtype=np.float64)
     touchdown_speed = np.ascontiguousarray(touchdown_speed, dtype=np.float64)

@@ -41,8 +41,6 @@ from .dopri import (
 from .rhs import STATE_SIZE
 from .types import METHOD_FIXED
 
-DEFAULT_WIDTH = 64  # lanes; `make bench` measures the choice
-
 
 @inline
 def take_plain_steps(

@@ -7,6 +7,10 @@ its numba type, so a change of layout is a new signature, never a stale one.
 
 from typing import NamedTuple
 
+#: Lanes of the batched kernel (core.batch), unless a caller asks for other:
+#: `make bench` measures the choice. Chunks of a sweep are multiples of it.
+DEFAULT_WIDTH = 64
+
 # Model switches of MODEL.md, as the integers the kernels branch on.
 LOAD_GEAR, LOAD_STATIC = 0, 1
 RADIUS_DYNAMIC, RADIUS_STATIC = 0, 1
