@@ -102,6 +102,27 @@ def batched_256_bit(text, width):
     return float(done.stdout.split()[-1])
 
 
+def _kernel_in_process(text):
+    """Per-landing seconds of the batched kernel in this (worker) process."""
+    paper = parse_config(text)
+    return batched(Problem.from_config(paper), Grid.from_config(paper), 64)
+
+
+def kernel_in_processes(text, processes):
+    """Aggregate per-landing seconds of the batched kernel in `processes` at once.
+
+    No sweep around it: what the machine's cores give to several processes,
+    which bounds what `spinup sweep` can reach with that many workers.
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(processes, mp_context=context) as pool:
+        each = list(pool.map(_kernel_in_process, [text] * processes))
+    return 1.0 / sum(1.0 / t for t in each)
+
+
 def vector_width():
     features = numba.config.CPU_FEATURES or ""
     return "512-bit (AVX-512)" if features.endswith("-prefer-256-bit") else "LLVM's default"
@@ -153,6 +174,8 @@ def main():
     widths = {w: batched(problem, grid, w) for w in (1, 4, 8, 16, 32, 64, 128)}
     for w, t in widths.items():
         rows.append((f"(c) batched kernel, one core, width {w}", t))
+    together = kernel_in_processes(paper_text, 2)
+    rows.append(("(c) batched kernel, width 64, in 2 processes at once (aggregate)", together))
     if vector_width() != "LLVM's default":
         narrow = batched_256_bit(paper_text, 64)
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
@@ -205,6 +228,8 @@ def main():
         f"- batched kernel (width {best_width}) over scipy RK45, one core: "
         f"{t_scipy / t_batch:.0f}x",
         f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
+        f"- the bare kernel in 2 processes at once over 1 process: "
+        f"{widths[64] / together:.2f}x (what the 2 cores give; the sweep's bound)",
         f"- `spinup sweep`, 2 workers over 1 worker: {sweeps[1] / sweeps[2]:.2f}x "
         f"({points} points: {sweeps[1]:.1f} s and {sweeps[2]:.1f} s end to end)",
         *(
