@@ -1,5 +1,7 @@
 """The batched kernel against the one-landing kernel (issue 5)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -26,12 +28,14 @@ def single(p, s, speed, sink, omega0):
     return np.array([wear, stats[2], stats[0], stats[1]]), counts
 
 
-@pytest.mark.parametrize("width", [1, 3, 8, 64])
-def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
+def mixed_batch(n, seed, width):
+    """``n`` random landings over every solver of SOLVERS, through the batched kernel.
+
+    Returns ``(p, solvers, which, speeds, sinks, omega0s, real, ints)``.
+    """
     p = landing_model(parse_config('[model]\nfriction_limit = "none"\n'))
     solvers = tuple(solver_settings(parse_config(text)) for text in SOLVERS)
-    rng = np.random.default_rng(7)
-    n = 60
+    rng = np.random.default_rng(seed)
     which = rng.integers(0, len(solvers), n)
     speeds = rng.uniform(60, 100, n)
     sinks = rng.uniform(0.5, 3.0, n)
@@ -39,6 +43,13 @@ def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
     real = np.empty((n, 4))
     ints = np.empty((n, 3), dtype=np.int64)
     integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width)
+    return p, solvers, which, speeds, sinks, omega0s, real, ints
+
+
+@pytest.mark.parametrize("width", [1, 3, 8, 64])
+def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
+    n = 60
+    p, solvers, which, speeds, sinks, omega0s, real, ints = mixed_batch(n, 7, width)
     statuses = set()
     steps = set()
     for k in range(n):
@@ -68,20 +79,9 @@ VECTOR_WIDTH_CHILD = """
 import sys
 import numpy as np
 import numba
-from spinup_cli.config import parse_config
-from spinup_cli.core.batch import integrate_points
-from spinup_cli.parameters import landing_model, solver_settings
-solvers = tuple(solver_settings(parse_config(text)) for text in {solvers!r})
-p = landing_model(parse_config('[model]\\nfriction_limit = "none"\\n'))
-rng = np.random.default_rng(11)
-n = 200
-which = rng.integers(0, len(solvers), n)
-speeds = rng.uniform(60, 100, n)
-sinks = rng.uniform(0.5, 3.0, n)
-omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
-real = np.empty((n, 4))
-ints = np.empty((n, 3), dtype=np.int64)
-integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, 64)
+sys.path.insert(0, {here!r})
+from test_batch import mixed_batch
+*_, real, ints = mixed_batch(200, 11, 64)
 np.save(sys.argv[1], np.concatenate([real.view(np.int64), ints], axis=1))
 print(numba.config.CPU_FEATURES or "")
 """
@@ -94,7 +94,7 @@ def test_results_do_not_depend_on_the_vector_width(tmp_path):
     import sys
 
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
-    code = VECTOR_WIDTH_CHILD.format(solvers=SOLVERS)
+    code = VECTOR_WIDTH_CHILD.format(here=str(Path(__file__).parent))
     runs = {}
     for choice in ("1", "0"):
         out = tmp_path / f"prefer512-{choice}.npy"
