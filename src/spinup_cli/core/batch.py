@@ -33,6 +33,7 @@ from .dopri import (
     begin,
     control,
     error_norms,
+    raised_peaks,
     reaches_max_step,
     record_spinup,
     spinup_crossed,
@@ -92,10 +93,14 @@ def take_plain_steps(
             K[0, i, lane] = K[SOLUTION, i, lane] if take else K[0, i, lane]
     for lane in range(lanes):
         take = plain[lane]
-        load = max(stats[PEAK_LOAD, lane], obs[OBS_LOAD, lane])
-        mu = max(stats[PEAK_FRICTION, lane], abs(obs[OBS_MU, lane]))
+        load, friction = raised_peaks(
+            stats[PEAK_LOAD, lane],
+            stats[PEAK_FRICTION, lane],
+            obs[OBS_LOAD, lane],
+            obs[OBS_MU, lane],
+        )
         stats[PEAK_LOAD, lane] = load if take else stats[PEAK_LOAD, lane]
-        stats[PEAK_FRICTION, lane] = mu if take else stats[PEAK_FRICTION, lane]
+        stats[PEAK_FRICTION, lane] = friction if take else stats[PEAK_FRICTION, lane]
         counts[STEPS, lane] += 1 if take else 0
         t[lane] = t[lane] + h[lane] if take else t[lane]
         grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]

@@ -190,10 +190,19 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
 
 
 @inline
+def raised_peaks(peak_load, peak_friction, load, mu):
+    """The peaks ``(F_R [N], |μ| [-])`` once a state with ``load`` [N] and ``mu`` [-] is passed."""
+    return max(peak_load, load), max(peak_friction, abs(mu))
+
+
+@inline
 def observe(obs, lane, stats):
     """Fold the observables of the lane's last evaluation into its peaks."""
-    stats[PEAK_LOAD, lane] = max(stats[PEAK_LOAD, lane], obs[OBS_LOAD, lane])
-    stats[PEAK_FRICTION, lane] = max(stats[PEAK_FRICTION, lane], abs(obs[OBS_MU, lane]))
+    load, friction = raised_peaks(
+        stats[PEAK_LOAD, lane], stats[PEAK_FRICTION, lane], obs[OBS_LOAD, lane], obs[OBS_MU, lane]
+    )
+    stats[PEAK_LOAD, lane] = load
+    stats[PEAK_FRICTION, lane] = friction
 
 
 @inline
