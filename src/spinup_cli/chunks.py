@@ -71,10 +71,16 @@ def _exit_with_parent(parent):
     os._exit(1)
 
 
-def _init_worker(problem, grid, plan, parent):
+def _init_worker(problem, grid, plan, parent, kernels_lock):
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     _WORKER.update(problem=problem, grid=grid, plan=plan)
+    # One worker at a time loads the kernels, on one point: the first compiles
+    # them into the cache when it is cold, the others load what it wrote, and
+    # none compiles twice. The parent never loads them, and stays small:
+    # compiling takes some 400 MB that stay with the process.
+    with kernels_lock:
+        solve_points(problem, *grid.points(0, 1))
 
 
 def _solve_chunk_in_worker(chunk):
@@ -131,16 +137,12 @@ class LocalProcesses:
 
     def _fan_out(self, problem, grid, plan, chunks):
         workers = self.workers
-        # Compile (or load) the kernels here on one point, so that the cache on
-        # disk is complete before any worker starts: workers load it, none compiles.
-        start, _ = plan.bounds(chunks[0])
-        solve_points(problem, *grid.points(start, start + 1))
         context = multiprocessing.get_context("spawn")
         pool = ProcessPoolExecutor(
             max_workers=workers,
             mp_context=context,
             initializer=_init_worker,
-            initargs=(problem, grid, plan, os.getpid()),
+            initargs=(problem, grid, plan, os.getpid(), context.Lock()),
         )
         pending = set()
         queue = iter(chunks)
