@@ -155,7 +155,7 @@ RESUMABLE = """
 [sweep]
 slip_ratio = { start = 0.0, stop = 1.0, num = 72 }
 touchdown_speed = { start = 70.0, stop = 90.0, num = 72 }
-"""  # 5184 points in 247 chunks of 21: enough that worker processes start
+"""  # 5184 points in 81 chunks of 64: enough that worker processes start
 
 
 def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
@@ -175,7 +175,7 @@ def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
     assert not any(alive(w) for w in workers)
     assert not out.exists()
     kept = len(list(partial.glob("chunk-*.parquet")))
-    assert 10 <= kept < 247
+    assert 10 <= kept < 81
     refused = invoke("sweep", config, "--output", out)
     assert refused.exit_code == 2 and "--resume" in refused.output
     other = write_config(RESUMABLE + "sink_rate = 2.5\n", "other.toml")
@@ -189,6 +189,28 @@ def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(clean))
     assert read_metadata(out) == read_metadata(clean)
     assert out.read_bytes() == clean.read_bytes()
+
+
+def test_resume_refuses_checkpoints_cut_into_other_chunks(write_config, tmp_path):
+    """Checkpoints of the same config from a version that cut other chunks."""
+    from spinup_cli.chunks import ChunkPlan
+    from spinup_cli.config import load_config
+    from spinup_cli.grid import Grid
+    from spinup_cli.storage import Checkpoints
+    from spinup_cli.sweep import _manifest
+
+    config = write_config(RESUMABLE)
+    out = tmp_path / "old.parquet"
+    parsed, _ = load_config(config)
+    manifest = _manifest(parsed, ChunkPlan.for_grid(Grid.from_config(parsed)))
+    Checkpoints(out).start({**manifest, "chunk_points": 21, "version": "0.0.9"})
+    before = sorted(tmp_path.rglob("*"))
+    refused = invoke("sweep", config, "--output", out, "--resume")
+    assert refused.exit_code == 2
+    assert "chunks of 21 points by spinup 0.0.9" in refused.output
+    assert "--force" in refused.output
+    assert sorted(tmp_path.rglob("*")) == before  # nothing touched
+    assert invoke("sweep", config, "--output", out, "--force", "--quiet").exit_code == 0
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])

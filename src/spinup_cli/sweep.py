@@ -126,6 +126,13 @@ def _prepare(config, output, plan, resume, force):
             manifest = checkpoints.read_manifest()
         except (OSError, ValueError):
             manifest = {}
+        if manifest != _manifest(config, plan) and manifest.get("config_hash") == digest:
+            raise SweepError(
+                f"{checkpoints.folder} holds an unfinished sweep of this config, cut into "
+                f"chunks of {manifest.get('chunk_points', '?')} points by spinup "
+                f"{manifest.get('version', '?')} (spinup {__version__} cuts "
+                f"{plan.chunk_points}); pass --force to start over"
+            )
         if manifest != _manifest(config, plan):
             raise SweepError(
                 f"{checkpoints.folder} holds an unfinished sweep of a different config "
