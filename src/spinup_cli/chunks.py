@@ -23,7 +23,7 @@ from .landing import solve_points
 
 # Chunk sizes are whole batches of the kernel's lanes: at the paper's settings
 # all lanes finish together, so a chunk's last, partly filled batch would cost
-# as much as a full one (13 % of a 100 000-point sweep at 390-point chunks).
+# as much as a full one (a 390-point chunk is 6.1 batches and cost 7).
 MAX_CHUNK_POINTS = 64 * DEFAULT_WIDTH
 MIN_CHUNK_POINTS = DEFAULT_WIDTH
 TARGET_CHUNKS = 256
@@ -78,7 +78,7 @@ def _init_worker(problem, grid, plan, parent, kernels_lock):
     # One worker at a time loads the kernels, on one point: the first compiles
     # them into the cache when it is cold, the others load what it wrote, and
     # none compiles twice. The parent never loads them, and stays small:
-    # compiling takes some 400 MB that stay with the process.
+    # compiling takes some 300 MB that stay with the process.
     with kernels_lock:
         solve_points(problem, *grid.points(0, 1))
 

@@ -18,7 +18,8 @@ def prefer_512_bit_vectors():
     LLVM's default for such CPUs is to prefer 256-bit vectors (a guard
     against the frequency drop of early AVX-512 chips). The kernels are bound
     by the number of vector instructions: 512-bit vectors take half as many
-    and made the batched kernel 1.2x faster on the machine of BENCHMARKS.md.
+    and made the batched kernel 1.06-1.21x faster on the machine of
+    BENCHMARKS.md (its 256-bit row, five runs).
     Results do not change: without fastmath each lane computes the same
     operations at any vector width, and the tests compare both widths.
 
