@@ -80,18 +80,14 @@ NARROW_CHILD = """
 import sys
 sys.path.insert(0, {bench!r})
 import bench
-from spinup_cli.config import parse_config
-from spinup_cli.grid import Grid
-from spinup_cli.landing import Problem
-paper = parse_config({text!r})
-print(bench.batched(Problem.from_config(paper), Grid.from_config(paper), {width}))
+print(bench.kernel_in_process({text!r}))
 """
 
 
-def batched_256_bit(text, width):
-    """The batched kernel in a child process with LLVM's 256-bit vector default."""
+def batched_256_bit(text):
+    """:func:`kernel_in_process` in a child with LLVM's 256-bit vector default."""
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
-    code = NARROW_CHILD.format(bench=str(ROOT / "benchmarks"), text=text, width=width)
+    code = NARROW_CHILD.format(bench=str(ROOT / "benchmarks"), text=text)
     done = subprocess.run(
         [sys.executable, "-c", code],
         env={**env, "SPINUP_PREFER_512_BIT": "0"},
@@ -102,8 +98,8 @@ def batched_256_bit(text, width):
     return float(done.stdout.split()[-1])
 
 
-def _kernel_in_process(text):
-    """Per-landing seconds of the batched kernel in this (worker) process."""
+def kernel_in_process(text):
+    """Per-landing seconds of the batched kernel, width 64, on a config's grid, here."""
     paper = parse_config(text)
     return batched(Problem.from_config(paper), Grid.from_config(paper), 64)
 
@@ -119,7 +115,7 @@ def kernel_in_processes(text, processes):
 
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(processes, mp_context=context) as pool:
-        each = list(pool.map(_kernel_in_process, [text] * processes))
+        each = list(pool.map(kernel_in_process, [text] * processes))
     return 1.0 / sum(1.0 / t for t in each)
 
 
@@ -177,7 +173,7 @@ def main():
     together = kernel_in_processes(paper_text, 2)
     rows.append(("(c) batched kernel, width 64, in 2 processes at once (aggregate)", together))
     if vector_width() != "LLVM's default":
-        narrow = batched_256_bit(paper_text, 64)
+        narrow = batched_256_bit(paper_text)
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
 
     with tempfile.TemporaryDirectory() as tmp:

@@ -12,12 +12,13 @@ import pytest
 from click.testing import CliRunner
 
 from spinup_cli import chunks
-from spinup_cli.chunks import LocalProcesses
+from spinup_cli.chunks import ChunkPlan, LocalProcesses
 from spinup_cli.cli import main
 from spinup_cli.config import load_config, parse_config
+from spinup_cli.grid import Grid
 from spinup_cli.landing import run_landing
-from spinup_cli.storage import read_metadata
-from spinup_cli.sweep import sweep, sweep_to_file
+from spinup_cli.storage import Checkpoints, read_metadata
+from spinup_cli.sweep import _manifest, sweep, sweep_to_file
 
 from processes import alive, children, spinup, wait_for_chunks
 
@@ -193,12 +194,6 @@ def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
 
 def test_resume_refuses_checkpoints_cut_into_other_chunks(write_config, tmp_path):
     """Checkpoints of the same config from a version that cut other chunks."""
-    from spinup_cli.chunks import ChunkPlan
-    from spinup_cli.config import load_config
-    from spinup_cli.grid import Grid
-    from spinup_cli.storage import Checkpoints
-    from spinup_cli.sweep import _manifest
-
     config = write_config(RESUMABLE)
     out = tmp_path / "old.parquet"
     parsed, _ = load_config(config)

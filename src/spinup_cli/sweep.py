@@ -126,14 +126,14 @@ def _prepare(config, output, plan, resume, force):
             manifest = checkpoints.read_manifest()
         except (OSError, ValueError):
             manifest = {}
-        if manifest != _manifest(config, plan) and manifest.get("config_hash") == digest:
-            raise SweepError(
-                f"{checkpoints.folder} holds an unfinished sweep of this config, cut into "
-                f"chunks of {manifest.get('chunk_points', '?')} points by spinup "
-                f"{manifest.get('version', '?')} (spinup {__version__} cuts "
-                f"{plan.chunk_points}); pass --force to start over"
-            )
         if manifest != _manifest(config, plan):
+            if manifest.get("config_hash") == digest:
+                raise SweepError(
+                    f"{checkpoints.folder} holds an unfinished sweep of this config, cut "
+                    f"into chunks of {manifest.get('chunk_points', '?')} points by spinup "
+                    f"{manifest.get('version', '?')} (spinup {__version__} cuts "
+                    f"{plan.chunk_points}); pass --force to start over"
+                )
             raise SweepError(
                 f"{checkpoints.folder} holds an unfinished sweep of a different config "
                 f"(hash {manifest.get('config_hash', '?')[:12]}, this config "

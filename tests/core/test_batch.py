@@ -1,7 +1,11 @@
 """The batched kernel against the one-landing kernel (issue 5)."""
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 
+import llvmlite.binding as llvm
 import numpy as np
 import pytest
 
@@ -89,10 +93,6 @@ print(numba.config.CPU_FEATURES or "")
 
 def test_results_do_not_depend_on_the_vector_width(tmp_path):
     """512-bit vectors (core._jit.prefer_512_bit_vectors) against LLVM's 256-bit default."""
-    import os
-    import subprocess
-    import sys
-
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
     code = VECTOR_WIDTH_CHILD.format(here=str(Path(__file__).parent))
     runs = {}
@@ -108,8 +108,6 @@ def test_results_do_not_depend_on_the_vector_width(tmp_path):
         runs[choice] = (np.load(out), done.stdout.strip())
     (wide, wide_features), (narrow, narrow_features) = runs["1"], runs["0"]
     assert "-prefer-256-bit" not in narrow_features
-    import llvmlite.binding as llvm
-
     if llvm.get_host_cpu_features().get("avx512f"):
         assert wide_features.endswith("-prefer-256-bit")  # the choice did take effect
     assert np.array_equal(wide, narrow)  # bit for bit, NaNs included (compared as integers)

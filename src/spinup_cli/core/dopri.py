@@ -8,9 +8,9 @@ error norm scaled by ``atol + rtol max(|y_n|, |y_n+1|)``, and the step factor
 State lives in structure-of-arrays form, ``Y[component, lane]``: the stages
 of all lanes are computed in loops over lanes that the compiler vectorises,
 while step control is per lane (batch.py takes the common step of all lanes
-in one vectorised pass, with the same expressions). ``integrate_landing`` is the one-landing
-kernel (one lane, with a time history); batch.py drives many lanes through
-the same functions, so both give the same results to the bit.
+in one vectorised pass, with the same expressions). ``integrate_landing`` is
+the one-landing kernel (one lane, with a time history); batch.py drives many
+lanes through the same functions, so both give the same results to the bit.
 """
 
 import math

@@ -4,6 +4,7 @@ Importable without numba: a Dask client compares this digest with its workers'
 before a sweep (issue 6), and :mod:`._jit` names its cache folder by it.
 """
 
+import functools
 import hashlib
 from pathlib import Path
 
@@ -11,8 +12,13 @@ _PACKAGE = Path(__file__).resolve().parent.parent
 SOURCES = sorted([*(_PACKAGE / "physics").glob("*.py"), *(_PACKAGE / "core").glob("*.py")])
 
 
+@functools.cache
 def kernel_sources_hash(salt=""):
-    """First 16 hex digits of a SHA-256 over ``salt`` and every kernel source."""
+    """First 16 hex digits of a SHA-256 over ``salt`` and every kernel source.
+
+    Read once per process: a Dask worker checks it for every task, and the
+    kernels a process runs are those of the sources it first read.
+    """
     digest = hashlib.sha256(salt.encode())
     for path in SOURCES:
         digest.update(path.name.encode())

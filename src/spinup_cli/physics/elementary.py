@@ -5,10 +5,10 @@ makes it, and the right-hand side (eq. 13) needs one per evaluation. This one
 is fdlibm's algorithm (``e_exp.c``, error below 1 ulp) in plain arithmetic:
 Cody-Waite reduction ``x = k ln 2 + r`` with ``|r| <= ln 2 / 2``, ``e^r`` from
 a rational function of ``r`` whose polynomial part has degree 5 in ``r^2``
-(five dependent steps against the thirteen of a Taylor polynomial: the
-evaluation is latency-bound), and ``2^k`` put together from its bits; every
-branch is a select. In Python ``2^k`` comes from ``math.ldexp``; in compiled
-code ``core._jit`` supplies a bit cast.
+(fewer operations than the degree-13 Taylor polynomial it replaced), and
+``2^k`` put together from its bits; every branch is a select. In Python
+``2^k`` comes from ``math.ldexp``; in compiled code ``core._jit`` supplies a
+bit cast.
 """
 
 import math
