@@ -39,3 +39,11 @@ def alive(pid):
     except OSError:
         return False
     return state != "Z"
+
+
+def cmdline(pid):
+    """A process's command line as one string ("" once it is gone)."""
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""

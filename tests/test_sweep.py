@@ -20,7 +20,7 @@ from spinup_cli.landing import run_landing
 from spinup_cli.storage import Checkpoints, read_metadata
 from spinup_cli.sweep import _manifest, sweep, sweep_to_file
 
-from processes import alive, children, spinup, wait_for_chunks
+from processes import alive, children, cmdline, spinup, wait_for_chunks
 
 SMALL = """
 [solver]
@@ -206,6 +206,34 @@ def test_resume_refuses_checkpoints_cut_into_other_chunks(write_config, tmp_path
     assert "--force" in refused.output
     assert sorted(tmp_path.rglob("*")) == before  # nothing touched
     assert invoke("sweep", config, "--output", out, "--force", "--quiet").exit_code == 0
+
+
+def test_a_worker_process_killed_exits_3_and_resumes(write_config, tmp_path):
+    # Steps ten times finer than RESUMABLE's, so that the sweep is still
+    # running (a few seconds) when its worker process has started.
+    config = write_config("[solver]\nmax_step = 1e-4\n" + RESUMABLE)
+    out = tmp_path / "k.parquet"
+    partial = tmp_path / "k.parquet.partial"
+    proc = spinup(
+        "sweep", config, "--output", out, "--workers", 2, stderr=subprocess.PIPE, text=True
+    )
+    wait_for_chunks(partial, 1, proc)
+    deadline = time.monotonic() + 60
+    while not (workers := [p for p in children(proc.pid) if "spawn_main" in cmdline(p)]):
+        assert time.monotonic() < deadline and proc.poll() is None
+        time.sleep(0.02)
+    os.kill(workers[0], signal.SIGKILL)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 3, err
+    assert "a worker process died" in err and "--resume" in err
+    assert not out.exists()
+    assert not list(tmp_path.rglob("*.tmp"))
+    assert list(partial.glob("chunk-*.parquet"))
+    resumed = invoke("sweep", config, "--output", out, "--resume", "--quiet")
+    assert resumed.exit_code == 0, resumed.output
+    clean = tmp_path / "clean.parquet"
+    assert invoke("sweep", config, "--output", clean, "--workers", 1, "--quiet").exit_code == 0
+    assert out.read_bytes() == clean.read_bytes()
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])

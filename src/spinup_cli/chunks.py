@@ -1,4 +1,5 @@
-"""Fan-out: a grid cut into chunks, the chunks solved over worker processes.
+"""Fan-out: a grid cut into chunks, the chunks solved over worker processes
+(this process among them, in a thread).
 
 :class:`LocalProcesses` is the local backend; :mod:`.cluster` provides the
 same interface on a Dask cluster, with the same chunks.
@@ -9,12 +10,14 @@ is one call into compiled code. This module only computes: it imports no
 Parquet, pandas or config code, so that each worker process stays small.
 """
 
+import functools
+import gc
 import math
 import multiprocessing
 import os
 import signal
 import threading
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
@@ -71,20 +74,35 @@ def _exit_with_parent(parent):
     os._exit(1)
 
 
+def _load_kernels(problem, grid, kernels_lock, held=False):
+    # One process at a time loads the kernels, on one point: the first compiles
+    # them into the cache when it is cold, the others load what it wrote, and
+    # none compiles twice. ``held``: the caller acquired the lock for us.
+    if not held:
+        kernels_lock.acquire()
+    try:
+        solve_points(problem, *grid.points(0, 1))
+    finally:
+        kernels_lock.release()
+
+
 def _init_worker(problem, grid, plan, parent, kernels_lock):
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     _WORKER.update(problem=problem, grid=grid, plan=plan)
-    # One worker at a time loads the kernels, on one point: the first compiles
-    # them into the cache when it is cold, the others load what it wrote, and
-    # none compiles twice. The parent never loads them, and stays small:
-    # compiling takes some 300 MB that stay with the process.
-    with kernels_lock:
-        solve_points(problem, *grid.points(0, 1))
+    _load_kernels(problem, grid, kernels_lock)
+    # What loading made lives as long as the process: keep the garbage
+    # collector off it, here and in the interpreter's last collection at exit,
+    # which would otherwise walk it for 0.2 s while the parent waits.
+    gc.freeze()
 
 
 def _solve_chunk_in_worker(chunk):
-    return chunk, solve_chunk(_WORKER["problem"], _WORKER["grid"], _WORKER["plan"], chunk)
+    return _solve_indexed(chunk, **_WORKER)
+
+
+def _solve_indexed(chunk, problem, grid, plan):
+    return chunk, solve_chunk(problem, grid, plan, chunk)
 
 
 def solve_chunk(problem, grid, plan, chunk):
@@ -100,7 +118,8 @@ class ChunksLost(Exception):
 
 
 class LocalProcesses:
-    """Chunks solved on this machine: in this process, or over worker processes.
+    """Chunks solved on this machine: in this process, or in a thread of it
+    beside ``workers - 1`` worker processes.
 
     The backend interface, shared with :class:`spinup_cli.cluster.DaskCluster`:
     ``open()`` (raises :class:`BackendUnavailable`), ``solve(problem, grid,
@@ -136,27 +155,57 @@ class LocalProcesses:
             raise ChunksLost("a worker process died") from None
 
     def _fan_out(self, problem, grid, plan, chunks):
-        workers = self.workers
+        # This process is one of the workers: a thread of its own solves chunks
+        # (the kernels release the GIL) beside workers - 1 spawned processes.
+        # It starts at once, while they import, so N workers pay no more
+        # start-up than one.
         context = multiprocessing.get_context("spawn")
-        pool = ProcessPoolExecutor(
-            max_workers=workers,
+        kernels_lock = context.Lock()
+        # Taken here, released by this process's thread once its kernels are
+        # loaded: the processes, a few tenths of a second from the lock when
+        # they start, load from the cache this process filled.
+        kernels_lock.acquire()
+        here = ThreadPoolExecutor(
+            max_workers=1,
+            initializer=_load_kernels,
+            initargs=(problem, grid, kernels_lock, True),
+        )
+        there = ProcessPoolExecutor(
+            max_workers=self.workers - 1,
             mp_context=context,
             initializer=_init_worker,
-            initargs=(problem, grid, plan, os.getpid(), context.Lock()),
+            initargs=(problem, grid, plan, os.getpid(), kernels_lock),
         )
-        pending = set()
+        # Two chunks in hand per worker, so that none waits for this process
+        # between chunks.
+        lanes = {
+            here: (functools.partial(_solve_indexed, problem=problem, grid=grid, plan=plan), 2),
+            there: (_solve_chunk_in_worker, 2 * (self.workers - 1)),
+        }
         queue = iter(chunks)
+        pending = {}  # future -> its executor
+
+        def refill(executor):
+            solve, depth = lanes[executor]
+            held = sum(1 for owner in pending.values() if owner is executor)
+            for _ in range(depth - held):
+                chunk = next(queue, None)
+                if chunk is None:
+                    return
+                pending[executor.submit(solve, chunk)] = executor
+
+        finished = False
         try:
-            for chunk in queue:
-                pending.add(pool.submit(_solve_chunk_in_worker, chunk))
-                if len(pending) >= 2 * workers:
-                    break
+            for executor in lanes:
+                refill(executor)
             while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:
+                    refill(pending.pop(future))
                     yield future.result()
-                    nxt = next(queue, None)
-                    if nxt is not None:
-                        pending.add(pool.submit(_solve_chunk_in_worker, nxt))
+            finished = True
         finally:
-            pool.shutdown(wait=True, cancel_futures=True)
+            # After the last chunk the processes exit in their own time while
+            # the caller finishes its file; on an error they are waited for.
+            for executor in lanes:
+                executor.shutdown(wait=not finished, cancel_futures=True)

@@ -10,6 +10,7 @@ Heavy modules (numba, pandas, pyarrow) are imported inside the commands that
 need them, so ``spinup --help`` and ``spinup check`` start quickly.
 """
 
+import gc
 import json
 import math
 import signal
@@ -307,3 +308,16 @@ def show(parquet_path, values, rows, columns_axis, fmt):
     table = frame.pivot_table(index=rows, columns=columns_axis, values=values, aggfunc="first")
     click.echo(f"{values} by {rows} (rows) and {columns_axis} (columns)")
     click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
+
+
+def entry_point():
+    """The ``spinup`` executable: the command, then a quick exit.
+
+    The interpreter's last garbage collection walks every object numba made
+    loading the kernels (0.2 s of each sweep here); freezing them first skips
+    that walk. Files are all closed by then, and nothing of ours needs it.
+    """
+    try:
+        main()
+    finally:
+        gc.freeze()

@@ -1,9 +1,10 @@
 """Parquet output and the checkpoints beside it.
 
-A sweep's file appears only when complete: rows stream into ``<name>.tmp`` one
-row group per chunk, and the finished file is renamed into place. Completed
-chunks wait in ``<name>.partial/`` (each written to a temporary name and
-renamed, so a kill leaves only whole files) until the final file is written.
+A sweep's file appears only when complete. While it runs, everything of it is
+in ``<name>.partial/``: each completed chunk as a checkpoint (written to a
+temporary name and renamed, so a kill leaves only whole files), and the output
+itself, growing a row group per chunk in grid order as the chunks finish. The
+finished file is renamed into place and the folder removed.
 """
 
 import json
@@ -25,13 +26,14 @@ STRING_COLUMNS = {"status"}
 
 
 @contextmanager
-def atomic_path(path):
-    """Yield a temporary name beside ``path``; rename it into place on success.
+def atomic_path(path, tmp=None):
+    """Yield a temporary name (``tmp``, default beside ``path``); rename it
+    into place on success.
 
     A reader never sees a half-written file, and a failure leaves nothing.
     """
     path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
+    tmp = Path(tmp) if tmp is not None else path.with_name(path.name + ".tmp")
     try:
         yield tmp
         os.replace(tmp, path)
@@ -108,6 +110,11 @@ class Checkpoints:
         with atomic_path(self.manifest) as tmp:
             tmp.write_text(json.dumps(manifest, indent=1))
 
+    @property
+    def assembling(self):
+        """Where the output grows until it is complete."""
+        return self.folder / "output.parquet.tmp"
+
     def chunk_path(self, chunk):
         return self.folder / f"chunk-{chunk:08d}.parquet"
 
@@ -126,11 +133,51 @@ class Checkpoints:
         shutil.rmtree(self.folder, ignore_errors=True)
 
 
-def assemble(output, tables, table_schema):
-    """Stream tables (one row group each) into ``output``, atomically."""
-    with atomic_path(output) as tmp, pq.ParquetWriter(tmp, table_schema) as writer:
-        for table in tables:
-            writer.write_table(table, row_group_size=max(table.num_rows, 1))
+class GridOrderWriter:
+    """Chunks in, in any order; row groups out, one per chunk, in grid order.
+
+    A chunk that comes before those ahead of it waits in memory, up to
+    ``max_waiting`` of them (the few in flight); past that it is read back
+    from its checkpoint when its turn comes, as are the chunks a resumed sweep
+    finished earlier (``on_disk``).
+    """
+
+    def __init__(self, writer, checkpoints, table_schema, chunks, on_disk, max_waiting=64):
+        # table_schema: the checkpoints' (the writer's adds the file metadata)
+        self.writer, self.checkpoints = writer, checkpoints
+        self.schema, self.chunks, self.max_waiting = table_schema, chunks, max_waiting
+        self.waiting = dict.fromkeys(on_disk)  # chunk -> table, or None: on disk
+        self.held = 0  # tables waiting in memory
+        self.next = 0
+        self.failures = 0
+        self._write_ready()  # a resumed sweep's leading chunks
+
+    def add(self, chunk, table):
+        if self.held < self.max_waiting:
+            self.waiting[chunk] = table
+            self.held += 1
+        else:
+            self.waiting[chunk] = None
+        self._write_ready()
+
+    def finish(self):
+        """Raise unless every chunk was written (the file must not be renamed)."""
+        if self.next != self.chunks:
+            raise RuntimeError(f"chunk {self.next} of {self.chunks} never arrived")
+
+    def _write_ready(self):
+        while self.next in self.waiting:
+            table = self.waiting.pop(self.next)
+            if table is None:
+                table = self.checkpoints.read_chunk(self.next, self.schema)
+            else:
+                self.held -= 1
+            self.failures += count_failures(table)
+            self.writer.write_table(
+                table.replace_schema_metadata(self.writer.schema.metadata),
+                row_group_size=max(table.num_rows, 1),
+            )
+            self.next += 1
 
 
 def write_history(frame, path):

@@ -1,8 +1,10 @@
 """Sweep orchestration: chunks solved by :mod:`.chunks`, checkpointed, assembled.
 
 Workers only compute; this parent process checkpoints each finished chunk and
-assembles the file at the end, so data flows one way: grid -> chunks ->
-checkpoints -> Parquet. Resuming skips the chunks already checkpointed.
+appends it to the output in grid order as soon as the chunks before it are
+in, so data flows one way: grid -> chunks -> checkpoints -> Parquet, and the
+file is complete moments after the last chunk. Resuming skips the chunks
+already checkpointed.
 """
 
 import os
@@ -19,7 +21,8 @@ from .landing import Problem, output_columns
 from .progress import Silent
 from .storage import (
     Checkpoints,
-    assemble,
+    GridOrderWriter,
+    atomic_path,
     count_failures,
     file_metadata,
     read_metadata,
@@ -183,44 +186,50 @@ def sweep_to_file(
         raise SweepError(str(exc)) from None
     where = str(backend)
     table_schema = schema(output_columns(config))
-    try:
-        computed = _run_chunks(
-            config, plan, grid, table_schema, checkpoints, force, progress, backend
-        )
-    finally:
-        backend.close()
-
-    failures = 0
     final_schema = table_schema.with_metadata(file_metadata(config, config_text))
-
-    def tables():
-        nonlocal failures
-        for chunk in range(plan.count):
-            table = checkpoints.read_chunk(chunk, table_schema)
-            failures += count_failures(table)
-            yield table.replace_schema_metadata(final_schema.metadata)
-
-    assemble(output, tables(), final_schema)
-    checkpoints.remove()
-    return SweepReport(grid.size, failures, time.monotonic() - started, computed, output, where)
-
-
-def _run_chunks(config, plan, grid, table_schema, checkpoints, force, progress, backend):
-    """Solve and checkpoint every chunk not yet done; return the points computed."""
     if force:
         checkpoints.remove()
     done = checkpoints.done() if checkpoints.exists() else set()
     checkpoints.start(_manifest(config, plan))
-    problem = Problem.from_config(config)
+    try:
+        with (
+            atomic_path(output, checkpoints.assembling) as tmp,
+            pq.ParquetWriter(tmp, final_schema) as writer,
+        ):
+            in_order = GridOrderWriter(writer, checkpoints, table_schema, plan.count, done)
+            computed = _run_chunks(
+                plan,
+                grid,
+                Problem.from_config(config),
+                table_schema,
+                checkpoints,
+                done,
+                in_order,
+                progress,
+                backend,
+            )
+            in_order.finish()
+    finally:
+        backend.close()
+    checkpoints.remove()
+    return SweepReport(
+        grid.size, in_order.failures, time.monotonic() - started, computed, output, where
+    )
+
+
+def _run_chunks(plan, grid, problem, table_schema, checkpoints, done, in_order, progress, backend):
+    """Solve, checkpoint and append every chunk not yet done; return the points computed."""
     for chunk in done:
         progress.update(plan.size(chunk))
     todo = [c for c in range(plan.count) if c not in done]
     computed = 0
     try:
         for chunk, columns in backend.solve(problem, grid, plan, todo):
-            checkpoints.write_chunk(chunk, to_table(columns, table_schema))
-            computed += len(columns["status"])
-            progress.update(len(columns["status"]))
+            table = to_table(columns, table_schema)
+            checkpoints.write_chunk(chunk, table)
+            in_order.add(chunk, table)
+            computed += table.num_rows
+            progress.update(table.num_rows)
     except ChunksLost as exc:
         raise SweepIncomplete(
             f"{exc}; completed chunks are kept in {checkpoints.folder}: rerun with --resume"

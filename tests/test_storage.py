@@ -1,0 +1,77 @@
+"""Storage: the output grows in grid order whatever order the chunks finish in."""
+
+import random
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from spinup_cli.storage import Checkpoints, GridOrderWriter, count_failures, schema, to_table
+
+COLUMNS = ["slip_ratio", "wear", "steps", "status"]
+
+
+def chunk_tables(count, rows=5):
+    tables = []
+    for chunk in range(count):
+        first = chunk * rows
+        tables.append(
+            to_table(
+                {
+                    "slip_ratio": np.arange(first, first + rows) / 100.0,
+                    "wear": np.linspace(chunk, chunk + 1, rows),
+                    "steps": np.arange(rows) + chunk,
+                    "status": np.array(
+                        ["ok" if (first + i) % 7 else "failed" for i in range(rows)], dtype=object
+                    ),
+                },
+                schema(COLUMNS),
+            )
+        )
+    return tables
+
+
+def in_order_file(path, tables, file_schema):
+    # The reference: every table appended in grid order, one row group each.
+    with pq.ParquetWriter(path, file_schema) as writer:
+        for table in tables:
+            writer.write_table(table.replace_schema_metadata(file_schema.metadata), len(table))
+
+
+@pytest.mark.parametrize("max_waiting", [0, 2, 64])
+@pytest.mark.parametrize("seed", [1, 2])
+def test_chunks_in_any_order_give_the_in_order_file(tmp_path, max_waiting, seed):
+    tables = chunk_tables(12)
+    file_schema = schema(COLUMNS).with_metadata({"spinup.test": "yes"})
+    in_order_file(tmp_path / "reference.parquet", tables, file_schema)
+    checkpoints = Checkpoints(tmp_path / "out.parquet")
+    checkpoints.start({})
+    resumed = {0, 5, 6, 11}  # finished by an earlier, interrupted run
+    for chunk in resumed:
+        checkpoints.write_chunk(chunk, tables[chunk])
+    order = [c for c in range(12) if c not in resumed]
+    random.Random(seed).shuffle(order)
+    out = tmp_path / "out.tmp"
+    with pq.ParquetWriter(out, file_schema) as writer:
+        in_order = GridOrderWriter(
+            writer, checkpoints, schema(COLUMNS), 12, resumed, max_waiting=max_waiting
+        )
+        for chunk in order:
+            checkpoints.write_chunk(chunk, tables[chunk])
+            in_order.add(chunk, tables[chunk])
+            assert in_order.held <= max_waiting
+        in_order.finish()
+    assert out.read_bytes() == (tmp_path / "reference.parquet").read_bytes()
+    assert in_order.failures == sum(count_failures(t) for t in tables) > 0
+
+
+def test_a_missing_chunk_is_an_error(tmp_path):
+    tables = chunk_tables(3)
+    checkpoints = Checkpoints(tmp_path / "out.parquet")
+    checkpoints.start({})
+    with pq.ParquetWriter(tmp_path / "out.tmp", schema(COLUMNS)) as writer:
+        in_order = GridOrderWriter(writer, checkpoints, schema(COLUMNS), 3, set())
+        in_order.add(0, tables[0])
+        in_order.add(2, tables[2])
+        with pytest.raises(RuntimeError, match="chunk 1 of 3 never arrived"):
+            in_order.finish()
