@@ -22,7 +22,7 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
 from .core.types import DEFAULT_WIDTH
-from .landing import solve_points
+from .landing import kernels_cached, solve_points
 
 # Chunk sizes are whole batches of the kernel's lanes: at the paper's settings
 # all lanes finish together, so a chunk's last, partly filled batch would cost
@@ -75,15 +75,18 @@ def _exit_with_parent(parent):
 
 
 def _load_kernels(problem, grid, kernels_lock, held=False):
-    # One process at a time loads the kernels, on one point: the first compiles
-    # them into the cache when it is cold, the others load what it wrote, and
-    # none compiles twice. ``held``: the caller acquired the lock for us.
-    if not held:
+    # Loading the kernels (on one point) compiles them if the cache is cold.
+    # Then the processes take turns: the first compiles into the cache, the
+    # others load what it wrote, and none compiles twice. A warm cache every
+    # process loads at once. ``held``: the caller took the lock for us.
+    take = not held and not kernels_cached()
+    if take:
         kernels_lock.acquire()
     try:
         solve_points(problem, *grid.points(0, 1))
     finally:
-        kernels_lock.release()
+        if held or take:
+            kernels_lock.release()
 
 
 def _init_worker(problem, grid, plan, parent, kernels_lock):

@@ -6,6 +6,7 @@ history on request. Failures are data: a point that cannot be integrated gets
 a ``status`` message in its row, and nothing raises.
 """
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -99,6 +100,22 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
         DEFAULT_WIDTH if width is None else int(width),
     )
     return _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints)
+
+
+def kernels_cached():
+    """Whether numba's cache holds the batched kernel of these sources.
+
+    True once a process has compiled it (numba writes the index when a compile
+    has finished). False where numba's internals are not what this expects,
+    so that callers take the careful path.
+    """
+    from .core.batch import integrate_points
+
+    try:
+        index = integrate_points._cache._cache_file._index_path
+    except AttributeError:
+        return False
+    return os.path.exists(index)
 
 
 def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints):
