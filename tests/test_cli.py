@@ -2,6 +2,8 @@
 
 import json
 import math
+import subprocess
+import sys
 
 import pandas as pd
 import pytest
@@ -147,3 +149,25 @@ def test_show_pivots_a_sweep(tmp_path):
     assert float(last[0]) == 1.0
     assert [float(x) for x in last[1:]] == [round(w) for w in frame.wear[-2:]]
     assert invoke("show", out, "--values", "nope").exit_code == 2
+
+
+@pytest.mark.parametrize(
+    ("args", "module"),
+    [
+        (["--help"], "numba"),
+        (["check", "configs/table3.toml"], "numba"),
+        # pyarrow would import pandas (0.15 s) for numpy input; a sweep needs none of it.
+        (["sweep", "configs/table3.toml", "--output", "{tmp}/t.parquet", "--quiet"], "pandas"),
+    ],
+)
+def test_commands_import_only_what_they_need(tmp_path, args, module):
+    args = [a.format(tmp=tmp_path) for a in args]
+    code = (
+        "import sys\nfrom spinup_cli.cli import main\n"
+        f"try:\n    main({args!r})\nexcept SystemExit as exit:\n    assert not exit.code, exit\n"
+        f"print({module!r} in sys.modules)"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=300
+    )
+    assert result.stdout.splitlines()[-1] == "False", result.stdout + result.stderr

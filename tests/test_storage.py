@@ -3,6 +3,7 @@
 import random
 
 import numpy as np
+import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
@@ -75,3 +76,30 @@ def test_a_missing_chunk_is_an_error(tmp_path):
         in_order.add(2, tables[2])
         with pytest.raises(RuntimeError, match="chunk 1 of 3 never arrived"):
             in_order.finish()
+
+
+def test_tables_are_what_pyarrow_makes_of_the_columns():
+    columns = {
+        "slip_ratio": np.array([0.0, np.nan, -1.5, np.inf]),
+        "steps": np.array([0, 7, -1, 2**40]),
+        "status": np.array(["ok", "", "l'état é", "the state became non-finite"], dtype=object),
+    }
+    table_schema = schema(["slip_ratio", "steps", "status"])
+    for rows in (slice(None), slice(0)):
+        part = {name: values[rows] for name, values in columns.items()}
+        expected = pa.Table.from_pydict(part, schema=table_schema)
+        # Compared as IPC bytes: to the bit, NaN included (equals() has NaN != NaN).
+        assert ipc_bytes(to_table(part, table_schema)) == ipc_bytes(expected)
+
+
+def ipc_bytes(table):
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, table.schema) as writer:
+        writer.write_table(table)
+    return sink.getvalue().to_pybytes()
+
+
+def test_failures_are_the_rows_not_ok():
+    table = pa.table({"status": pa.chunked_array([["ok", "a"], [], ["b", "ok", "a"]])})
+    assert count_failures(table) == 3
+    assert count_failures(pa.table({"status": pa.array([], pa.string())})) == 0

@@ -13,6 +13,7 @@ import shutil
 from contextlib import contextmanager
 from pathlib import Path
 
+import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
@@ -23,6 +24,7 @@ from .landing import COLUMN_UNITS
 META_PREFIX = "spinup."
 INT_COLUMNS = {"steps", "rejected_steps"}
 STRING_COLUMNS = {"status"}
+NUMPY_TYPES = {pa.float64(): np.float64, pa.int64(): np.int64}
 
 
 @contextmanager
@@ -43,7 +45,9 @@ def atomic_path(path, tmp=None):
 
 def count_failures(table):
     """Rows of a sweep table whose status is not "ok"."""
-    return int(pc.sum(pc.not_equal(table.column("status"), "ok")).as_py() or 0)
+    # By message counts: comparing with a Python "ok" would import pandas.
+    counts = pc.value_counts(table.column("status")).to_pylist()
+    return sum(c["counts"] for c in counts if c["values"] != "ok")
 
 
 def schema(columns):
@@ -86,9 +90,26 @@ def read_metadata(path):
 
 
 def to_table(columns, table_schema):
-    return pa.Table.from_pydict(
-        {name: columns[name] for name in table_schema.names}, schema=table_schema
+    """The sweep columns (numpy arrays) as an Arrow table of ``table_schema``.
+
+    Built from the arrays' buffers: ``pa.array`` would import pandas (0.15 s
+    of every sweep) for numpy input, and the sweep needs none of it.
+    """
+    return pa.Table.from_arrays(
+        [_arrow_array(columns[f.name], f.type) for f in table_schema], schema=table_schema
     )
+
+
+def _arrow_array(values, kind):
+    if kind == pa.string():
+        encoded = [str(v).encode() for v in values]
+        offsets = np.zeros(len(encoded) + 1, dtype=np.int32)
+        np.cumsum([len(e) for e in encoded], out=offsets[1:])
+        buffers = [None, pa.py_buffer(offsets), pa.py_buffer(b"".join(encoded))]
+    else:
+        numbers = np.ascontiguousarray(values, dtype=NUMPY_TYPES[kind])
+        buffers = [None, pa.py_buffer(numbers)]
+    return pa.Array.from_buffers(kind, len(values), buffers)
 
 
 class Checkpoints:
