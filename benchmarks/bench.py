@@ -11,6 +11,8 @@ here asserts a time.
 
 import os
 import platform
+import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -130,6 +132,79 @@ def run(args, env=None):
     return time.perf_counter() - start
 
 
+SWEEP_REPEATS = 3
+
+
+def timed_sweeps(config, folder, worker_counts):
+    """Median seconds of `spinup sweep` per worker count: end to end, and inside.
+
+    The counts alternate, run after run, so that a change in the machine's
+    speed (this VM's swings by up to 1.5x) reaches each of them alike. Inside:
+    the sweep's own wall time from its summary line, which starts after the
+    interpreter has started and imported the command's modules.
+    """
+    outside = {w: [] for w in worker_counts}
+    inside = {w: [] for w in worker_counts}
+    for _ in range(SWEEP_REPEATS):
+        for workers in worker_counts:
+            out = Path(folder) / f"w{workers}.parquet"
+            args = ["sweep", str(config), "--output", str(out), "--workers", str(workers)]
+            start = time.perf_counter()
+            done = subprocess.run(
+                SPINUP + args + ["--force"], check=True, capture_output=True, text=True
+            )
+            outside[workers].append(time.perf_counter() - start)
+            summary = done.stderr.strip().splitlines()[-1]
+            inside[workers].append(float(re.search(r", ([0-9.]+) s, ", summary).group(1)))
+    return (
+        {w: statistics.median(t) for w, t in outside.items()},
+        {w: statistics.median(t) for w, t in inside.items()},
+    )
+
+
+def tree_rss(pid):
+    """Bytes resident in process ``pid`` and its descendants (Linux /proc), and the largest."""
+    children = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            ppid = int(stat.read_text().rsplit(")", 1)[1].split()[1])
+        except (OSError, IndexError, ValueError):
+            continue
+        children.setdefault(ppid, []).append(int(stat.parent.name))
+    sizes, todo = [], [pid]
+    while todo:
+        current = todo.pop()
+        todo += children.get(current, [])
+        try:
+            status = Path(f"/proc/{current}/status").read_text()
+        except OSError:
+            continue
+        for line in status.splitlines():
+            if line.startswith("VmRSS:"):
+                sizes.append(int(line.split()[1]) * 1024)
+    return sum(sizes), max(sizes, default=0)
+
+
+def large_sweep(folder):
+    """`spinup sweep configs/large.toml` (10^6 points, 2 workers): seconds, peak bytes.
+
+    The peaks (whole process tree, largest process) are sampled every 0.2 s.
+    """
+    out = Path(folder) / "large.parquet"
+    args = ["sweep", str(ROOT / "configs/large.toml"), "--output", str(out), "--quiet"]
+    start = time.perf_counter()
+    proc = subprocess.Popen(SPINUP + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    tree = largest = 0
+    while proc.poll() is None:
+        total, one = tree_rss(proc.pid)
+        tree, largest = max(tree, total), max(largest, one)
+        time.sleep(0.2)
+    elapsed = time.perf_counter() - start
+    if proc.returncode != 0:
+        raise RuntimeError(f"large sweep failed: {proc.stderr.read().decode()}")
+    return elapsed, tree, largest
+
+
 def dask_sweep(config, out):
     """Seconds for `spinup sweep --scheduler` on a running 2-process LocalCluster."""
     try:
@@ -178,12 +253,7 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         config, points = sweep_config(tmp, SWEEP_POINTS)
-        sweeps = {}
-        for workers in (1, 2):
-            out = Path(tmp) / f"w{workers}.parquet"
-            sweeps[workers] = run(
-                ["sweep", str(config), "--output", str(out), "--workers", str(workers), "--quiet"]
-            )
+        sweeps, inside = timed_sweeps(config, tmp, (1, 2))
         for workers, t in sweeps.items():
             rows.append((f"(d) spinup sweep, {points} points, {workers} worker(s)", t / points))
         on_dask = dask_sweep(config, Path(tmp) / "dask.parquet")
@@ -192,6 +262,7 @@ def main():
             same = (Path(tmp) / "dask.parquet").read_bytes() == (
                 Path(tmp) / "w2.parquet"
             ).read_bytes()
+        large, large_tree, large_one = large_sweep(tmp)
         cold_env = dict(os.environ, SPINUP_CACHE_DIR=str(Path(tmp) / "cold-cache"))
         cold = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
         warm = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
@@ -205,7 +276,8 @@ def main():
         "",
         "Made by `make bench` (benchmarks/bench.py) in one run on one machine; per-landing",
         "times at the paper's solver settings (adaptive Dormand-Prince, 2 s, max_step 1e-3,",
-        "rtol = atol = 1e-3), best of 3. Regenerate rather than edit.",
+        "rtol = atol = 1e-3); kernels best of 3, sweeps the median of 3. Regenerate rather",
+        "than edit.",
         "",
         f"- machine: {platform.processor() or platform.machine()}, {_cpu_model()}, "
         f"{os.cpu_count()} cores, {platform.system()} {platform.release()}",
@@ -226,8 +298,12 @@ def main():
         f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
         f"- the bare kernel in 2 processes at once over 1 process: "
         f"{widths[64] / together:.2f}x (what the 2 cores give; the sweep's bound)",
-        f"- `spinup sweep`, 2 workers over 1 worker: {sweeps[1] / sweeps[2]:.2f}x "
-        f"({points} points: {sweeps[1]:.1f} s and {sweeps[2]:.1f} s end to end)",
+        f"- `spinup sweep`, 2 workers over 1 worker, end to end: {sweeps[1] / sweeps[2]:.2f}x "
+        f"({points} points: {sweeps[1]:.2f} s and {sweeps[2]:.2f} s, medians of "
+        f"{SWEEP_REPEATS} alternating runs)",
+        f"- the same, by the rate the sweep reports (its own wall time, from after the "
+        f"interpreter's start and imports): {inside[1] / inside[2]:.2f}x "
+        f"({inside[1]:.1f} s and {inside[2]:.1f} s)",
         *(
             [
                 f"- the same sweep on a Dask LocalCluster of 2 worker processes (1 thread "
@@ -238,6 +314,9 @@ def main():
             if on_dask is not None
             else ["- Dask not installed: no LocalCluster row"]
         ),
+        f"- `spinup sweep configs/large.toml` (1 000 000 points, 2 workers): {large:.1f} s "
+        f"end to end, {1e6 / large:.0f} landings/s; peak memory {large_tree / 2**20:.0f} MiB "
+        f"for the whole process tree, {large_one / 2**20:.0f} MiB its largest process",
         "",
         "Start-up:",
         f"- cold `spinup run` with an empty kernel cache (compiles): {cold:.1f} s; "

@@ -81,6 +81,7 @@ def test_small_grids_start_no_worker_processes(write_config, tmp_path, monkeypat
     out = tmp_path / "s.parquet"
     result = invoke("sweep", write_config(SMALL), "--output", out, "--workers", 2)
     assert result.exit_code == 0, result.output
+    assert "on 1 local worker process" in result.output  # says where it ran
     assert len(pd.read_parquet(out)) == 45
 
 

@@ -4,12 +4,9 @@ The Python API beside the command line; the heavy modules load on first use so
 that ``import spinup_cli`` (and ``spinup --help``) stays cheap.
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("spinup-cli")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0.0.0+unknown"
+# The one place the version is written: pyproject.toml reads it from here.
+# (importlib.metadata would cost every process, each worker included, 20 ms.)
+__version__ = "0.1.0"
 
 __all__ = ["__version__", "load_config", "run_landing", "sweep"]
 

@@ -133,9 +133,12 @@ class LocalProcesses:
     def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS):
         self.workers = workers
         self.in_process_points = in_process_points
+        self.in_process = workers == 1  # after solve(): whether it started no workers
 
     def __str__(self):
-        return f"{self.workers} local worker process{'es' if self.workers > 1 else ''}"
+        if self.in_process:
+            return "1 local worker process"
+        return f"{self.workers} local worker processes"
 
     def open(self):
         return self
@@ -148,7 +151,8 @@ class LocalProcesses:
         if not chunks:
             return
         points = sum(plan.size(chunk) for chunk in chunks)
-        if self.workers == 1 or len(chunks) == 1 or points < self.in_process_points:
+        self.in_process = self.workers == 1 or len(chunks) == 1 or points < self.in_process_points
+        if self.in_process:
             for chunk in chunks:
                 yield chunk, solve_chunk(problem, grid, plan, chunk)
             return

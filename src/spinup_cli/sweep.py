@@ -184,7 +184,6 @@ def sweep_to_file(
         backend.open()
     except BackendUnavailable as exc:
         raise SweepError(str(exc)) from None
-    where = str(backend)
     table_schema = schema(output_columns(config))
     final_schema = table_schema.with_metadata(file_metadata(config, config_text))
     if force:
@@ -209,6 +208,7 @@ def sweep_to_file(
                 backend,
             )
             in_order.finish()
+        where = str(backend)  # where the chunks ran, known now (and before a Dask close)
     finally:
         backend.close()
     checkpoints.remove()
