@@ -162,8 +162,12 @@ def timed_sweeps(config, folder, worker_counts):
     )
 
 
-def tree_rss(pid):
-    """Bytes resident in process ``pid`` and its descendants (Linux /proc), and the largest."""
+def tree_memory(pid):
+    """Bytes of process ``pid`` and its descendants (Linux /proc): the tree's, and the largest.
+
+    Proportional set sizes: a page that forked workers share with their parent
+    counts once in all, not once per process as resident sizes would.
+    """
     children = {}
     for stat in Path("/proc").glob("[0-9]*/stat"):
         try:
@@ -176,11 +180,11 @@ def tree_rss(pid):
         current = todo.pop()
         todo += children.get(current, [])
         try:
-            status = Path(f"/proc/{current}/status").read_text()
+            rollup = Path(f"/proc/{current}/smaps_rollup").read_text()
         except OSError:
             continue
-        for line in status.splitlines():
-            if line.startswith("VmRSS:"):
+        for line in rollup.splitlines():
+            if line.startswith("Pss:"):
                 sizes.append(int(line.split()[1]) * 1024)
     return sum(sizes), max(sizes, default=0)
 
@@ -188,7 +192,8 @@ def tree_rss(pid):
 def large_sweep(folder):
     """`spinup sweep configs/large.toml` (10^6 points, 2 workers): seconds, peak bytes.
 
-    The peaks (whole process tree, largest process) are sampled every 0.2 s.
+    The peaks (whole process tree, largest process; proportional set sizes)
+    are sampled every 0.2 s.
     """
     out = Path(folder) / "large.parquet"
     args = ["sweep", str(ROOT / "configs/large.toml"), "--output", str(out), "--quiet"]
@@ -196,7 +201,7 @@ def large_sweep(folder):
     proc = subprocess.Popen(SPINUP + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     tree = largest = 0
     while proc.poll() is None:
-        total, one = tree_rss(proc.pid)
+        total, one = tree_memory(proc.pid)
         tree, largest = max(tree, total), max(largest, one)
         time.sleep(0.2)
     elapsed = time.perf_counter() - start
@@ -316,7 +321,8 @@ def main():
         ),
         f"- `spinup sweep configs/large.toml` (1 000 000 points, 2 workers): {large:.1f} s "
         f"end to end, {1e6 / large:.0f} landings/s; peak memory {large_tree / 2**20:.0f} MiB "
-        f"for the whole process tree, {large_one / 2**20:.0f} MiB its largest process",
+        f"for the whole process tree, {large_one / 2**20:.0f} MiB its largest process "
+        "(proportional set sizes, sampled every 0.2 s)",
         "",
         "Start-up:",
         f"- cold `spinup run` with an empty kernel cache (compiles): {cold:.1f} s; "

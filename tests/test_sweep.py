@@ -4,6 +4,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 import time
 
 import pandas as pd
@@ -63,14 +64,47 @@ def test_workers_give_identical_files(write_config, tmp_path):
     assert invoke("sweep", config, "--output", cli, "--quiet").exit_code == 0
     loaded, text = load_config(config)
     for workers in (1, 2, 3):
-        # in_process_points=0: worker processes even for this small grid.
+        # in_process_points=0: worker processes even for this small grid;
+        # spawned (the test process runs threads; the CLI's forks are below).
         out = tmp_path / f"w{workers}.parquet"
-        sweep_to_file(loaded, text, out, backend=LocalProcesses(workers, in_process_points=0))
+        backend = LocalProcesses(workers, in_process_points=0, start_method="spawn")
+        sweep_to_file(loaded, text, out, backend=backend)
         assert out.read_bytes() == cli.read_bytes()
     pd.testing.assert_frame_equal(
         pd.read_parquet(cli),
         sweep(loaded, backend=LocalProcesses(2, in_process_points=0)),
     )
+
+
+def test_the_command_forks_its_workers_and_writes_the_same_file(write_config, tmp_path):
+    config = write_config("[solver]\nmax_step = 2e-4\n" + RESUMABLE)
+    forked = tmp_path / "forked.parquet"
+    proc = spinup("sweep", config, "--output", forked, "--workers", 3, "--quiet")
+    wait_for_chunks(tmp_path / "forked.parquet.partial", 1, proc)
+    # A forked worker runs the parent's command line; a spawned one, spawn_main.
+    lines = [cmdline(p) for p in children(proc.pid)]
+    assert proc.wait(timeout=300) == 0
+    assert lines.count(cmdline_of_spinup(proc.args)) == 2, lines
+    alone = tmp_path / "alone.parquet"
+    assert invoke("sweep", config, "--output", alone, "--workers", 1, "--quiet").exit_code == 0
+    assert forked.read_bytes() == alone.read_bytes()
+
+
+def cmdline_of_spinup(args):
+    return " ".join(map(str, args)) + " "
+
+
+def test_workers_are_forked_only_from_a_single_thread():
+    code = (
+        "import threading\nfrom spinup_cli.chunks import start_method\n"
+        "print(start_method())\nthreading.Thread(target=threading.Event().wait).start()\n"
+        "print(start_method())\nimport os\nos._exit(0)\n"
+    )
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
+    )
+    assert result.stdout.split() == ["fork", "spawn"], result.stderr
 
 
 def test_small_grids_start_no_worker_processes(write_config, tmp_path, monkeypatch):
@@ -167,7 +201,7 @@ def test_kill_9_then_resume_equals_a_clean_run(write_config, tmp_path):
     proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
     wait_for_chunks(partial, 10, proc)
     workers = children(proc.pid)
-    assert len(workers) >= 2  # the two workers (and multiprocessing's tracker)
+    assert workers  # the worker process (and, when spawned, multiprocessing's tracker)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     # Orphaned workers notice their parent is gone and exit on their own.
@@ -220,7 +254,7 @@ def test_a_worker_process_killed_exits_3_and_resumes(write_config, tmp_path):
     )
     wait_for_chunks(partial, 1, proc)
     deadline = time.monotonic() + 60
-    while not (workers := [p for p in children(proc.pid) if "spawn_main" in cmdline(p)]):
+    while not (workers := [p for p in children(proc.pid) if "tracker" not in cmdline(p)]):
         assert time.monotonic() < deadline and proc.poll() is None
         time.sleep(0.02)
     os.kill(workers[0], signal.SIGKILL)

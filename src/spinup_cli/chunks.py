@@ -16,6 +16,7 @@ import math
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -74,12 +75,13 @@ def _exit_with_parent(parent):
     os._exit(1)
 
 
-def _load_kernels(problem, grid, kernels_lock, held=False):
+def _load_kernels(problem, grid, kernels_lock=None, held=False):
     # Loading the kernels (on one point) compiles them if the cache is cold.
-    # Then the processes take turns: the first compiles into the cache, the
-    # others load what it wrote, and none compiles twice. A warm cache every
-    # process loads at once. ``held``: the caller took the lock for us.
-    take = not held and not kernels_cached()
+    # Spawned processes then take turns (``kernels_lock``): the first compiles
+    # into the cache, the others load what it wrote, and none compiles twice.
+    # A warm cache every process loads at once. ``held``: the caller took the
+    # lock for us. A forked worker has them already.
+    take = kernels_lock is not None and not held and not kernels_cached()
     if take:
         kernels_lock.acquire()
     try:
@@ -89,8 +91,28 @@ def _load_kernels(problem, grid, kernels_lock, held=False):
             kernels_lock.release()
 
 
+def start_method():
+    """How worker processes start here: "fork" if this process runs one thread.
+
+    A forked worker has this process's kernels loaded and shares their memory:
+    no import of numba, no cache to load (half a second of CPU per worker, and
+    some 150 MB). Forking is safe only without other threads, which would
+    leave any lock they hold locked in the child forever, so it is chosen only
+    on Linux and only while this process runs no other thread, of Python or of
+    a library (``/proc/self/task``). Otherwise "spawn": fresh interpreters.
+    """
+    try:
+        alone = sys.platform.startswith("linux") and len(os.listdir("/proc/self/task")) == 1
+    except OSError:
+        alone = False
+    return "fork" if alone else "spawn"
+
+
 def _init_worker(problem, grid, plan, parent, kernels_lock):
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when to stop
+    # The parent decides when to stop (a forked worker would otherwise have
+    # its handlers, which turn SIGTERM into KeyboardInterrupt).
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     _WORKER.update(problem=problem, grid=grid, plan=plan)
     _load_kernels(problem, grid, kernels_lock)
@@ -130,9 +152,10 @@ class LocalProcesses:
     :class:`ChunksLost`), and ``close()``.
     """
 
-    def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS):
+    def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS, start_method=None):
         self.workers = workers
         self.in_process_points = in_process_points
+        self.start_method = start_method  # "fork" or "spawn"; None: :func:`start_method`
         self.in_process = workers == 1  # after solve(): whether it started no workers
 
     def __str__(self):
@@ -163,20 +186,27 @@ class LocalProcesses:
 
     def _fan_out(self, problem, grid, plan, chunks):
         # This process is one of the workers: a thread of its own solves chunks
-        # (the kernels release the GIL) beside workers - 1 spawned processes.
-        # It starts at once, while they import, so N workers pay no more
-        # start-up than one.
-        context = multiprocessing.get_context("spawn")
-        kernels_lock = context.Lock()
-        # Taken here, released by this process's thread once its kernels are
-        # loaded: the processes, a few tenths of a second from the lock when
-        # they start, load from the cache this process filled.
-        kernels_lock.acquire()
-        here = ThreadPoolExecutor(
-            max_workers=1,
-            initializer=_load_kernels,
-            initargs=(problem, grid, kernels_lock, True),
-        )
+        # (the kernels release the GIL) beside workers - 1 processes.
+        method = self.start_method or start_method()
+        context = multiprocessing.get_context(method)
+        if method == "fork":
+            # Loaded before the fork, so that the workers have them too; the
+            # processes are forked before this process starts its thread.
+            _load_kernels(problem, grid)
+            kernels_lock = None
+            here = ThreadPoolExecutor(max_workers=1)
+        else:
+            # Spawned processes start while this process loads the kernels in
+            # its thread, the lock taken here and released there: they are a
+            # few tenths of a second from the lock, and on a cold cache they
+            # load what this process compiled.
+            kernels_lock = context.Lock()
+            kernels_lock.acquire()
+            here = ThreadPoolExecutor(
+                max_workers=1,
+                initializer=_load_kernels,
+                initargs=(problem, grid, kernels_lock, True),
+            )
         there = ProcessPoolExecutor(
             max_workers=self.workers - 1,
             mp_context=context,
@@ -184,11 +214,10 @@ class LocalProcesses:
             initargs=(problem, grid, plan, os.getpid(), kernels_lock),
         )
         # Two chunks in hand per worker, so that none waits for this process
-        # between chunks.
-        lanes = {
-            here: (functools.partial(_solve_indexed, problem=problem, grid=grid, plan=plan), 2),
-            there: (_solve_chunk_in_worker, 2 * (self.workers - 1)),
-        }
+        # between chunks. Executors start at their first submit: forks first.
+        solve_here = functools.partial(_solve_indexed, problem=problem, grid=grid, plan=plan)
+        lanes = {here: (solve_here, 2), there: (_solve_chunk_in_worker, 2 * (self.workers - 1))}
+        starts = [there, here] if method == "fork" else [here, there]
         queue = iter(chunks)
         pending = {}  # future -> its executor
 
@@ -203,7 +232,7 @@ class LocalProcesses:
 
         finished = False
         try:
-            for executor in lanes:
+            for executor in starts:
                 refill(executor)
             while pending:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)

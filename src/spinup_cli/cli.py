@@ -13,6 +13,7 @@ need them, so ``spinup --help`` and ``spinup check`` start quickly.
 import gc
 import json
 import math
+import os
 import signal
 import sys
 from pathlib import Path
@@ -54,8 +55,6 @@ def _writable_target(path, option, suffixes=None):
     parent = path.parent
     if not parent.is_dir():
         raise BadInput(f"{option} {path}: the folder {parent} does not exist")
-    import os
-
     if not os.access(parent, os.W_OK | os.X_OK):
         raise BadInput(f"{option} {path}: the folder {parent} is not writable")
     return path
@@ -313,10 +312,17 @@ def show(parquet_path, values, rows, columns_axis, fmt):
 def entry_point():
     """The ``spinup`` executable: the command, then a quick exit.
 
+    Two libraries would start idle threads at import that this process does
+    not need (spinup does no linear algebra, and pyarrow's jemalloc purges
+    without a thread too); without them a sweep can fork its workers
+    (:func:`spinup_cli.chunks.start_method`). A value the user set is kept.
+
     The interpreter's last garbage collection walks every object numba made
     loading the kernels (0.2 s of each sweep here); freezing them first skips
     that walk. Files are all closed by then, and nothing of ours needs it.
     """
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    os.environ.setdefault("JE_ARROW_MALLOC_CONF", "background_thread:false")
     try:
         main()
     finally:

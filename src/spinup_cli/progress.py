@@ -51,7 +51,15 @@ class Bar:
     def __init__(self, total, stream):
         from tqdm import tqdm
 
-        self._bar = tqdm(total=total, unit="pt", file=stream, smoothing=0.1, dynamic_ncols=True)
+        class Unmonitored(tqdm):
+            # tqdm's monitor is a thread (it unsticks bars updated rarely, and
+            # ours is updated every chunk); a thread in this process would keep
+            # the sweep from forking its workers (chunks.start_method).
+            monitor_interval = 0
+
+        self._bar = Unmonitored(
+            total=total, unit="pt", file=stream, smoothing=0.1, dynamic_ncols=True
+        )
 
     def update(self, points):
         self._bar.update(points)
