@@ -106,19 +106,44 @@ def kernel_in_process(text):
     return batched(Problem.from_config(paper), Grid.from_config(paper), 64)
 
 
-def kernel_in_processes(text, processes):
+_BARRIER = {}
+
+
+def _keep_barrier(barrier):
+    _BARRIER["barrier"] = barrier
+
+
+def _kernel_after_barrier(text, repeats):
+    """Seconds for ``repeats`` passes of the batched kernel over a config's grid,
+    timed from a barrier that every process of the pool reaches first."""
+    paper = parse_config(text)
+    problem, grid = Problem.from_config(paper), Grid.from_config(paper)
+    points = grid.points()
+    solve_points(problem, *[a[:8] for a in points])
+    _BARRIER["barrier"].wait()
+    start = time.perf_counter()
+    for _ in range(repeats):
+        solve_points(problem, *points)
+    return time.perf_counter() - start, repeats * grid.size
+
+
+def kernel_in_processes(text, processes, repeats=5):
     """Aggregate per-landing seconds of the batched kernel in `processes` at once.
 
     No sweep around it: what the machine's cores give to several processes,
-    which bounds what `spinup sweep` can reach with that many workers.
+    which bounds what `spinup sweep` can reach with that many workers. The
+    processes start together at a barrier, and the slowest one's time counts.
     """
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(processes, mp_context=context) as pool:
-        each = list(pool.map(kernel_in_process, [text] * processes))
-    return 1.0 / sum(1.0 / t for t in each)
+    barrier = context.Barrier(processes)
+    with ProcessPoolExecutor(
+        processes, mp_context=context, initializer=_keep_barrier, initargs=(barrier,)
+    ) as pool:
+        runs = list(pool.map(_kernel_after_barrier, [text] * processes, [repeats] * processes))
+    return max(seconds for seconds, _ in runs) / sum(landings for _, landings in runs)
 
 
 def vector_width():
@@ -132,7 +157,7 @@ def run(args, env=None):
     return time.perf_counter() - start
 
 
-SWEEP_REPEATS = 3
+SWEEP_REPEATS = 5
 
 
 def timed_sweeps(config, folder, worker_counts):
@@ -250,7 +275,13 @@ def main():
     widths = {w: batched(problem, grid, w) for w in (1, 4, 8, 16, 32, 64, 128)}
     for w, t in widths.items():
         rows.append((f"(c) batched kernel, one core, width {w}", t))
-    together = kernel_in_processes(paper_text, 2)
+    # One process and two, timed alike (from a barrier, 5 passes each), in turns.
+    alone, together = [], []
+    for _ in range(2):
+        alone.append(kernel_in_processes(paper_text, 1))
+        together.append(kernel_in_processes(paper_text, 2))
+    alone, together = min(alone), min(together)
+    rows.append(("(c) batched kernel, width 64, 1 process timed like the next row", alone))
     rows.append(("(c) batched kernel, width 64, in 2 processes at once (aggregate)", together))
     if vector_width() != "LLVM's default":
         narrow = batched_256_bit(paper_text)
@@ -281,7 +312,7 @@ def main():
         "",
         "Made by `make bench` (benchmarks/bench.py) in one run on one machine; per-landing",
         "times at the paper's solver settings (adaptive Dormand-Prince, 2 s, max_step 1e-3,",
-        "rtol = atol = 1e-3); kernels best of 3, sweeps the median of 3. Regenerate rather",
+        "rtol = atol = 1e-3); kernels best of 3, sweeps the median of 5. Regenerate rather",
         "than edit.",
         "",
         f"- machine: {platform.processor() or platform.machine()}, {_cpu_model()}, "
@@ -302,7 +333,7 @@ def main():
         f"{t_scipy / t_batch:.0f}x",
         f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
         f"- the bare kernel in 2 processes at once over 1 process: "
-        f"{widths[64] / together:.2f}x (what the 2 cores give; the sweep's bound)",
+        f"{alone / together:.2f}x (what the 2 cores give the bare kernel)",
         f"- `spinup sweep`, 2 workers over 1 worker, end to end: {sweeps[1] / sweeps[2]:.2f}x "
         f"({points} points: {sweeps[1]:.2f} s and {sweeps[2]:.2f} s, medians of "
         f"{SWEEP_REPEATS} alternating runs)",
