@@ -58,11 +58,11 @@ def test_chunks_in_any_order_give_the_in_order_file(tmp_path, max_waiting, seed)
             writer, checkpoints, schema(COLUMNS), 12, resumed, max_waiting=max_waiting
         )
         for chunk in order:
-            checkpoints.write_chunk(chunk, tables[chunk])
             in_order.add(chunk, tables[chunk])
             assert in_order.held <= max_waiting
         in_order.finish()
     assert out.read_bytes() == (tmp_path / "reference.parquet").read_bytes()
+    assert checkpoints.done() == set(range(12))  # every chunk checkpointed
     assert in_order.failures == sum(count_failures(t) for t in tables) > 0
 
 

@@ -155,7 +155,8 @@ class Checkpoints:
 
 
 class GridOrderWriter:
-    """Chunks in, in any order; row groups out, one per chunk, in grid order.
+    """Chunks in, in any order; each checkpointed at once, and appended to
+    ``writer`` as a row group when every chunk before it is in.
 
     A chunk that comes before those ahead of it waits in memory, up to
     ``max_waiting`` of them (the few in flight); past that it is read back
@@ -174,6 +175,7 @@ class GridOrderWriter:
         self._write_ready()  # a resumed sweep's leading chunks
 
     def add(self, chunk, table):
+        self.checkpoints.write_chunk(chunk, table)
         if self.held < self.max_waiting:
             self.waiting[chunk] = table
             self.held += 1

@@ -197,15 +197,7 @@ def sweep_to_file(
         ):
             in_order = GridOrderWriter(writer, checkpoints, table_schema, plan.count, done)
             computed = _run_chunks(
-                plan,
-                grid,
-                Problem.from_config(config),
-                table_schema,
-                checkpoints,
-                done,
-                in_order,
-                progress,
-                backend,
+                backend, Problem.from_config(config), grid, plan, done, in_order, progress
             )
             in_order.finish()
         where = str(backend)  # where the chunks ran, known now (and before a Dask close)
@@ -217,22 +209,22 @@ def sweep_to_file(
     )
 
 
-def _run_chunks(plan, grid, problem, table_schema, checkpoints, done, in_order, progress, backend):
-    """Solve, checkpoint and append every chunk not yet done; return the points computed."""
+def _run_chunks(backend, problem, grid, plan, done, in_order, progress):
+    """Solve every chunk not ``done`` into ``in_order``; return the points computed."""
     for chunk in done:
         progress.update(plan.size(chunk))
     todo = [c for c in range(plan.count) if c not in done]
     computed = 0
     try:
         for chunk, columns in backend.solve(problem, grid, plan, todo):
-            table = to_table(columns, table_schema)
-            checkpoints.write_chunk(chunk, table)
+            table = to_table(columns, in_order.schema)
             in_order.add(chunk, table)
             computed += table.num_rows
             progress.update(table.num_rows)
     except ChunksLost as exc:
         raise SweepIncomplete(
-            f"{exc}; completed chunks are kept in {checkpoints.folder}: rerun with --resume"
+            f"{exc}; completed chunks are kept in {in_order.checkpoints.folder}: "
+            "rerun with --resume"
         ) from None
     finally:
         progress.close()
