@@ -95,11 +95,11 @@ def start_method():
     """How worker processes start here: "fork" if this process runs one thread.
 
     A forked worker has this process's kernels loaded and shares their memory:
-    no import of numba, no cache to load (half a second of CPU per worker, and
-    some 150 MB). Forking is safe only without other threads, which would
-    leave any lock they hold locked in the child forever, so it is chosen only
-    on Linux and only while this process runs no other thread, of Python or of
-    a library (``/proc/self/task``). Otherwise "spawn": fresh interpreters.
+    no import of numba, no cache to load (half a second of CPU per worker).
+    Forking is safe only without other threads, which would leave any lock
+    they hold locked in the child forever, so it is chosen only on Linux and
+    only while this process runs no other thread, of Python or of a library
+    (``/proc/self/task``). Otherwise "spawn": fresh interpreters.
     """
     try:
         alone = sys.platform.startswith("linux") and len(os.listdir("/proc/self/task")) == 1
