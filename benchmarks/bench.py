@@ -164,7 +164,7 @@ def timed_sweeps(config, folder, worker_counts):
     """Median seconds of `spinup sweep` per worker count: end to end, and inside.
 
     The counts alternate, run after run, so that a change in the machine's
-    speed (this VM's swings by up to 1.5x) reaches each of them alike. Inside:
+    speed (these VMs' swing by up to 1.8x) reaches each of them alike. Inside:
     the sweep's own wall time from its summary line, which starts after the
     interpreter has started and imported the command's modules.
     """
