@@ -82,16 +82,13 @@ def test_the_command_forks_its_workers_and_writes_the_same_file(write_config, tm
     proc = spinup("sweep", config, "--output", forked, "--workers", 3, "--quiet")
     wait_for_chunks(tmp_path / "forked.parquet.partial", 1, proc)
     # A forked worker runs the parent's command line; a spawned one, spawn_main.
+    parent = cmdline(proc.pid)
     lines = [cmdline(p) for p in children(proc.pid)]
     assert proc.wait(timeout=300) == 0
-    assert lines.count(cmdline_of_spinup(proc.args)) == 2, lines
+    assert parent and lines.count(parent) == 2, (parent, lines)
     alone = tmp_path / "alone.parquet"
     assert invoke("sweep", config, "--output", alone, "--workers", 1, "--quiet").exit_code == 0
     assert forked.read_bytes() == alone.read_bytes()
-
-
-def cmdline_of_spinup(args):
-    return " ".join(map(str, args)) + " "
 
 
 def test_workers_are_forked_only_from_a_single_thread():
