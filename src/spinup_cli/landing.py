@@ -6,7 +6,6 @@ history on request. Failures are data: a point that cannot be integrated gets
 a ``status`` message in its row, and nothing raises.
 """
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -79,8 +78,9 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
     width: lanes of the batched kernel (results do not depend on it).
     Returns a dict of numpy arrays keyed by the sweep column names.
     """
-    from .core.batch import integrate_points  # compiled on first use
+    from .core.aot import batch_kernel
 
+    integrate_points = batch_kernel()  # built, compiled or loaded on first use
     slip_ratio = np.ascontiguousarray(slip_ratio, dtype=np.float64)
     touchdown_speed = np.ascontiguousarray(touchdown_speed, dtype=np.float64)
     sink_rate = np.ascontiguousarray(sink_rate, dtype=np.float64)
@@ -103,19 +103,10 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
 
 
 def kernels_cached():
-    """Whether numba's cache holds the batched kernel of these sources.
+    """Whether the batched kernel is built or cached: loading it compiles nothing."""
+    from .core.aot import kernel_ready
 
-    True once a process has compiled it (numba writes the index when a compile
-    has finished). False where numba's internals are not what this expects,
-    so that callers take the careful path.
-    """
-    from .core.batch import integrate_points
-
-    try:
-        index = integrate_points._cache._cache_file._index_path
-    except AttributeError:
-        return False
-    return os.path.exists(index)
+    return kernel_ready()
 
 
 def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints):

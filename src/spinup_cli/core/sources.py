@@ -1,11 +1,13 @@
 """Which source files the compiled kernels are built from, and their digest.
 
 Importable without numba: a Dask client compares this digest with its workers'
-before a sweep (issue 6), and :mod:`._jit` names its cache folder by it.
+before a sweep (issue 6), and :mod:`._jit` and :mod:`.aot` name their cache
+folders by it.
 """
 
 import functools
 import hashlib
+import os
 from pathlib import Path
 
 _PACKAGE = Path(__file__).resolve().parent.parent
@@ -24,3 +26,16 @@ def kernel_sources_hash(salt=""):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
+
+
+def cache_root():
+    """The folder that holds the kernels' numba cache and prebuilt module.
+
+    ``SPINUP_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/spinup_cli`` (default
+    ``~/.cache/spinup_cli``).
+    """
+    explicit = os.environ.get("SPINUP_CACHE_DIR")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "spinup_cli"

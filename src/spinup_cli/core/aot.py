@@ -1,0 +1,224 @@
+"""The batched kernel prebuilt into an extension module, loaded without numba.
+
+A process that runs the kernels from numba's cache first imports numba and
+loads its registries: about half a second before its first landing, paid by
+every ``spinup sweep`` and every worker it spawns, and the part of a 2-worker
+sweep that cannot run in parallel (BENCHMARKS.md). numba's ahead-of-time
+compiler (``numba.pycc``) links the very code of the cached kernel, numba's
+runtime with it, into an extension module that imports in a millisecond and
+computes the same bits (tests/core/test_aot.py).
+
+The module is built once, by the first sweep that needs it, into a folder
+named by everything its machine code depends on (:func:`build_key`). It needs
+a C compiler and Python's headers; where it cannot be built, the reason is
+written into that folder, once, and the kernels run from numba's cache as
+before. ``SPINUP_AOT=0`` keeps to numba's cache.
+"""
+
+import hashlib
+import importlib.machinery
+import importlib.util
+import os
+import shutil
+import tempfile
+import warnings
+from contextlib import contextmanager
+from pathlib import Path
+
+from .sources import cache_root, kernel_sources_hash
+from .target import host_target
+
+MODULE = "spinup_batch"  # the extension's name: its init function is PyInit_<MODULE>
+FAILED = "build-failed.txt"
+_KERNEL = {}  # this process's batched kernel, once chosen
+
+
+def enabled():
+    """Whether the prebuilt module may be used (``SPINUP_AOT`` is not ``0``)."""
+    return os.environ.get("SPINUP_AOT", "1") != "0"
+
+
+def build_key():
+    """16 hex digits over what the module's machine code depends on.
+
+    The kernel sources, the numba that compiles them (where it is installed
+    and when: read without importing it), the CPU target of
+    :func:`.target.host_target`, and the Python ABI of the extension.
+    """
+    numba_spec = importlib.util.find_spec("numba")
+    stat = os.stat(numba_spec.origin)
+    cpu, features = host_target()
+    salt = "\n".join(
+        [
+            numba_spec.origin,
+            str(stat.st_mtime_ns),
+            str(stat.st_size),
+            cpu,
+            features,
+            importlib.machinery.EXTENSION_SUFFIXES[0],
+        ]
+    )
+    return hashlib.sha256(kernel_sources_hash(salt=salt).encode()).hexdigest()[:16]
+
+
+def folder():
+    return cache_root() / f"aot-{build_key()}"
+
+
+def module_path():
+    return folder() / (MODULE + importlib.machinery.EXTENSION_SUFFIXES[0])
+
+
+def status():
+    """``"built"``, ``"failed: <reason>"``, ``"not built"`` or ``"off"``."""
+    if not enabled():
+        return "off"
+    if module_path().exists():
+        return "built"
+    failed = folder() / FAILED
+    if failed.exists():
+        return "failed: " + failed.read_text().strip()
+    return "not built"
+
+
+def batch_kernel():
+    """``integrate_points`` of :mod:`.batch`: the prebuilt module's, else numba's.
+
+    Builds the module if this machine has none yet (numba compiles the kernel
+    first if its cache is cold). Same arguments and results either way, with
+    one difference: the prebuilt function takes exactly one solver setting
+    (``solvers`` a 1-tuple), as sweeps pass.
+    """
+    if "kernel" not in _KERNEL:
+        _KERNEL["kernel"] = _prebuilt() or _jitted()
+    return _KERNEL["kernel"]
+
+
+def kernel_ready():
+    """Whether :func:`batch_kernel` would load, not compile or build."""
+    if _KERNEL:
+        return True
+    state = status()
+    if state == "built":
+        return True
+    if state == "not built":
+        return False
+    return _jit_cached()
+
+
+def _jit_cached():
+    # numba writes its index once a compile has finished. False where numba's
+    # internals are not what this expects, so that callers take the careful path.
+    from .batch import integrate_points
+
+    try:
+        index = integrate_points._cache._cache_file._index_path
+    except AttributeError:
+        return False
+    return os.path.exists(index)
+
+
+def _jitted():
+    from .batch import integrate_points
+
+    return integrate_points
+
+
+def _prebuilt():
+    if not enabled():
+        return None
+    path = module_path()
+    if not path.exists():
+        if (path.parent / FAILED).exists():
+            return None
+        try:
+            _build(path)
+        except Exception as exc:  # noqa: BLE001 - any failure falls back the same way
+            reason = " ".join(f"{type(exc).__name__}: {exc}".split())  # one line
+            path.parent.mkdir(parents=True, exist_ok=True)
+            (path.parent / FAILED).write_text(reason + "\n")
+            warnings.warn(
+                f"spinup: the kernels' prebuilt module could not be built ({reason}); "
+                "they run from numba's cache, with half a second more start-up per process. "
+                f"Delete {path.parent} to try again.",
+                RuntimeWarning,
+                stacklevel=3,
+            )
+            return None
+    spec = importlib.util.spec_from_file_location(MODULE, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.integrate_points
+
+
+def _build(path):
+    """Compile the extension into a temporary folder, then move it to ``path``.
+
+    The move is atomic: processes building at once each write their own
+    file, and a reader sees a whole module or none.
+    """
+    import numba
+    import numpy as np
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # pycc's pending-deprecation notice
+        from numba.pycc import CC
+
+    from .batch import integrate_points
+    from .types import LandingModel, SolverSettings
+
+    def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width):
+        # A call into the cached kernel, which keeps its own options
+        # (error_model="numpy", see _jit.py); its code is linked in.
+        integrate_points(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width)
+
+    model = LandingModel(*[0.0] * 17, 0, 0, 0)
+    solver = SolverSettings(0, *[0.0] * 6)
+    vector, matrix = np.zeros(1), np.zeros((1, 1))
+    signature = numba.void(
+        *map(
+            numba.typeof,
+            (model, (solver,), vector.astype(np.int64), vector, vector, vector, matrix),
+        ),
+        numba.typeof(matrix.astype(np.int64)),
+        numba.int64,
+    )
+    cpu, features = host_target()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix="build-", dir=path.parent))
+    try:
+        compiler = CC(MODULE, source_module=__name__)
+        compiler.output_dir = str(scratch)
+        compiler.target_cpu = cpu
+        compiler.export("integrate_points", signature)(exported)
+        with _pycc_options(features):
+            compiler.compile()
+        os.replace(scratch / compiler.output_file, path)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+@contextmanager
+def _pycc_options(features):
+    """Two options numba's pycc does not take, set for one build.
+
+    The exported function releases the GIL around the kernel, as numba's
+    ``nogil=True`` does (a thread of the parent solves chunks while its main
+    thread writes them), and the CPU features are the JIT's, so that both
+    builds use the same vector width.
+    """
+    from numba.core.codegen import AOTCPUCodegen
+    from numba.pycc import compiler
+
+    class ReleasingGil(compiler.Flags):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.release_gil = True
+
+    saved = compiler.Flags, AOTCPUCodegen._customize_tm_features
+    compiler.Flags = ReleasingGil
+    AOTCPUCodegen._customize_tm_features = lambda self: features
+    try:
+        yield
+    finally:
+        compiler.Flags, AOTCPUCodegen._customize_tm_features = saved

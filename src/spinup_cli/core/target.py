@@ -1,0 +1,58 @@
+"""The CPU the compiled kernels are built for, chosen without importing numba.
+
+numba's JIT (:mod:`._jit`) and the prebuilt module (:mod:`.aot`) build for
+the same target, and the prebuilt module's folder is named by it.
+"""
+
+import os
+import sys
+
+
+def prefer_512_bit_vectors():
+    """Ask numba for 512-bit vectors on a CPU with AVX-512, before it first compiles.
+
+    LLVM's default for such CPUs is to prefer 256-bit vectors (a guard
+    against the frequency drop of early AVX-512 chips). The kernels are bound
+    by the number of vector instructions: 512-bit vectors take half as many
+    and made the batched kernel 1.06-1.21x faster on the machine of
+    BENCHMARKS.md (its 256-bit row, five runs).
+    Results do not change: without fastmath each lane computes the same
+    operations at any vector width, and the tests compare both widths.
+
+    Left alone when ``NUMBA_CPU_FEATURES`` is set, when
+    ``SPINUP_PREFER_512_BIT=0``, or when numba has already compiled
+    something in this process (its target machine is then fixed). The
+    environment variable it sets is inherited by worker processes; numba's
+    cache keys on the CPU features, so each choice has its own entries.
+    """
+    if os.environ.get("NUMBA_CPU_FEATURES") or os.environ.get("SPINUP_PREFER_512_BIT") == "0":
+        return
+    registry = sys.modules.get("numba.core.registry")
+    if registry is not None and "_toplevel_target_context" in vars(registry.cpu_target):
+        return  # numba's target machine exists already
+    import llvmlite.binding as llvm
+
+    llvm.initialize_native_target()
+    features = llvm.get_host_cpu_features()
+    if not all(features.get(name) for name in ("avx512f", "avx512dq", "avx512vl")):
+        return
+    os.environ["NUMBA_CPU_FEATURES"] = features.flatten() + ",-prefer-256-bit"
+    config = sys.modules.get("numba.core.config")
+    if config is not None:  # numba imported already: it read its environment then
+        config.CPU_FEATURES = os.environ["NUMBA_CPU_FEATURES"]
+
+
+def host_target():
+    """The LLVM CPU name and feature string the kernels are built for here.
+
+    What numba's JIT uses: ``NUMBA_CPU_NAME`` and ``NUMBA_CPU_FEATURES`` if
+    set (:func:`prefer_512_bit_vectors` sets the latter), else the host's.
+    Costs llvmlite's import (about 40 ms), not numba's.
+    """
+    prefer_512_bit_vectors()
+    import llvmlite.binding as llvm
+
+    llvm.initialize_native_target()
+    name = os.environ.get("NUMBA_CPU_NAME") or llvm.get_host_cpu_name()
+    features = os.environ.get("NUMBA_CPU_FEATURES") or llvm.get_host_cpu_features().flatten()
+    return name, features

@@ -1,0 +1,125 @@
+"""The prebuilt batched kernel (core.aot) against numba's own (issue 5)."""
+
+import shutil
+import subprocess
+import sys
+import threading
+import time
+import warnings
+
+import numpy as np
+import pytest
+from test_batch import SOLVERS
+
+from spinup_cli.config import parse_config
+from spinup_cli.core import aot
+from spinup_cli.core.batch import integrate_points
+from spinup_cli.core.types import STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
+from spinup_cli.parameters import landing_model, solver_settings
+
+
+@pytest.fixture(scope="module")
+def prebuilt():
+    """The prebuilt function, built here if this machine has none yet."""
+    kernel = aot.batch_kernel()
+    state = aot.status()
+    if state.startswith("failed") and not (shutil.which("cc") or shutil.which("gcc")):
+        pytest.skip(f"no C compiler to build the prebuilt module: {state}")
+    assert state == "built", state
+    assert kernel is not integrate_points
+    return kernel
+
+
+def landings(n, seed):
+    p = landing_model(parse_config('[model]\nfriction_limit = "none"\n'))
+    rng = np.random.default_rng(seed)
+    speeds = rng.uniform(60, 100, n)
+    sinks = rng.uniform(0.5, 3.0, n)
+    omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
+    return p, speeds, sinks, omega0s
+
+
+def solve(kernel, p, solver, speeds, sinks, omega0s, width):
+    n = speeds.shape[0]
+    real, ints = np.empty((n, 4)), np.empty((n, 3), dtype=np.int64)
+    kernel(p, (solver,), np.zeros(n, dtype=np.int64), speeds, sinks, omega0s, real, ints, width)
+    return real, ints
+
+
+@pytest.mark.parametrize("width", [1, 8, 64])
+def test_prebuilt_kernel_computes_numba_kernels_bits(prebuilt, width):
+    p, speeds, sinks, omega0s = landings(70, 3)
+    statuses, steps = set(), set()
+    for text in SOLVERS:  # adaptive, fixed, tight, finishing early, failing, running away
+        solver = solver_settings(parse_config(text))
+        real, ints = solve(prebuilt, p, solver, speeds, sinks, omega0s, width)
+        ref_real, ref_ints = solve(integrate_points, p, solver, speeds, sinks, omega0s, width)
+        assert np.array_equal(real.view(np.int64), ref_real.view(np.int64)), text  # NaNs too
+        assert np.array_equal(ints, ref_ints), text
+        statuses.update(ints[:, 2].tolist())
+        steps.update(ints[:, 0].tolist())
+    assert statuses == {STATUS_OK, STATUS_MIN_STEP, STATUS_NONFINITE}
+    assert len(steps) > 10
+
+
+def test_prebuilt_kernel_releases_the_gil(prebuilt):
+    # While a thread is inside the kernel this thread keeps running Python; a
+    # kernel that held the GIL would leave it no turn until the kernel returned.
+    p, speeds, sinks, omega0s = landings(2000, 5)
+    solver = solver_settings(parse_config(""))
+    window = []
+
+    def work():
+        window.append(time.perf_counter())
+        solve(prebuilt, p, solver, speeds, sinks, omega0s, 64)
+        window.append(time.perf_counter())
+
+    thread = threading.Thread(target=work)
+    turns = []
+    thread.start()
+    while thread.is_alive():
+        turns.append(time.perf_counter())
+    thread.join()
+    start, stop = window
+    middle = (start + 0.25 * (stop - start), start + 0.75 * (stop - start))
+    assert any(middle[0] < t < middle[1] for t in turns), (stop - start, len(turns))
+
+
+def test_warm_sweep_does_not_import_numba(prebuilt, tmp_path):
+    args = ["sweep", "configs/table3.toml", "--output", str(tmp_path / "t.parquet"), "--quiet"]
+    code = (
+        "import sys\nfrom spinup_cli.cli import main\n"
+        f"try:\n    main({args!r})\nexcept SystemExit as exit:\n    assert not exit.code, exit\n"
+        "print('numba' in sys.modules)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=300
+    )
+    assert done.stdout.splitlines()[-1] == "False", done.stdout + done.stderr
+
+
+def test_a_failed_build_is_recorded_once_and_numba_runs(monkeypatch, tmp_path):
+    path = tmp_path / "aot-key" / aot.module_path().name
+    monkeypatch.setattr(aot, "module_path", lambda: path)
+    monkeypatch.setattr(aot, "folder", lambda: path.parent)
+    monkeypatch.setenv("CC", "/bin/false")  # a C compiler that cannot compile
+    with pytest.warns(RuntimeWarning, match="could not be built"):
+        assert aot._prebuilt() is None
+    reason = (path.parent / aot.FAILED).read_text()
+    assert reason.count("\n") == 1 and "compile" in reason.lower(), reason  # one line
+    assert aot.status().startswith("failed: ")
+    assert [f.name for f in path.parent.iterdir()] == [aot.FAILED]  # nothing half-built
+
+    def no_second_try(_):
+        raise AssertionError("built again after a recorded failure")
+
+    monkeypatch.setattr(aot, "_build", no_second_try)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert aot._prebuilt() is None
+
+
+def test_spinup_aot_0_keeps_to_numba(monkeypatch):
+    monkeypatch.setenv("SPINUP_AOT", "0")
+    assert aot.status() == "off"
+    assert aot._prebuilt() is None
