@@ -3,6 +3,7 @@
 Measures, on this machine and in this one process (or its children):
 (a) scipy solve_ivp RK45 on the same model (the test oracle's right-hand side),
 (b) the one-landing kernel, (c) the batched kernel on one core, by width,
+(c) also from numba's cache when the prebuilt module is in use (core.aot),
 (d) `spinup sweep` end to end with 1 and 2 workers, (e) the same sweep on a
 Dask LocalCluster of 2 worker processes (when Dask is installed), plus the
 cold compile and CLI start-up. Writes results/BENCHMARKS.md. A benchmark, not a test: nothing
@@ -29,6 +30,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 import spinup_cli  # noqa: E402
 from spinup_cli.config import parse_config  # noqa: E402
+from spinup_cli.core import aot  # noqa: E402
 from spinup_cli.core.dopri import integrate_landing  # noqa: E402
 from spinup_cli.grid import Grid  # noqa: E402
 from spinup_cli.landing import Problem, solve_points  # noqa: E402
@@ -78,7 +80,7 @@ def batched(problem, grid, width):
     return best_of(3, lambda: solve_points(problem, *points, width=width)) / grid.size
 
 
-NARROW_CHILD = """
+KERNEL_CHILD = """
 import sys
 sys.path.insert(0, {bench!r})
 import bench
@@ -86,13 +88,13 @@ print(bench.kernel_in_process({text!r}))
 """
 
 
-def batched_256_bit(text):
-    """:func:`kernel_in_process` in a child with LLVM's 256-bit vector default."""
+def kernel_in_child(text, **env_changes):
+    """:func:`kernel_in_process` in a child process with these environment variables."""
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
-    code = NARROW_CHILD.format(bench=str(ROOT / "benchmarks"), text=text)
+    code = KERNEL_CHILD.format(bench=str(ROOT / "benchmarks"), text=text)
     done = subprocess.run(
         [sys.executable, "-c", code],
-        env={**env, "SPINUP_PREFER_512_BIT": "0"},
+        env={**env, **env_changes},
         check=True,
         capture_output=True,
         text=True,
@@ -158,6 +160,8 @@ def run(args, env=None):
 
 
 SWEEP_REPEATS = 5
+# What `spinup sweep` imports before its first landing, the prebuilt kernel's loader included.
+SWEEP_IMPORTS = "import click, numpy, pydantic, pyarrow.parquet, tqdm, llvmlite.binding"
 
 
 def timed_sweeps(config, folder, worker_counts):
@@ -284,8 +288,11 @@ def main():
     rows.append(("(c) batched kernel, width 64, 1 process timed like the next row", alone))
     rows.append(("(c) batched kernel, width 64, in 2 processes at once (aggregate)", together))
     if vector_width() != "LLVM's default":
-        narrow = batched_256_bit(paper_text)
+        narrow = kernel_in_child(paper_text, SPINUP_PREFER_512_BIT="0")
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
+    if aot.status() == "built":
+        jitted = kernel_in_child(paper_text, SPINUP_AOT="0")
+        rows.append(("(c) batched kernel, width 64, from numba's cache (SPINUP_AOT=0)", jitted))
 
     with tempfile.TemporaryDirectory() as tmp:
         config, points = sweep_config(tmp, SWEEP_POINTS)
@@ -300,8 +307,14 @@ def main():
             ).read_bytes()
         large, large_tree, large_one = large_sweep(tmp)
         cold_env = dict(os.environ, SPINUP_CACHE_DIR=str(Path(tmp) / "cold-cache"))
+        table3 = ["sweep", str(ROOT / "configs/table3.toml"), "--force", "--quiet"]
+        table3 += ["--output", str(Path(tmp) / "table3.parquet")]
+        cold_sweep = run(table3, env=cold_env)
         cold = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
         warm = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
+        warm_sweep = best_of(3, lambda: run(table3))
+        jit_sweep = best_of(3, lambda: run(table3, env=dict(os.environ, SPINUP_AOT="0")))
+        imports = best_of(3, lambda: subprocess.run([sys.executable, "-c", SWEEP_IMPORTS]))
         helps = best_of(3, lambda: run(["--help"]))
         check = best_of(3, lambda: run(["check", str(ROOT / "configs/table3.toml")]))
 
@@ -356,7 +369,12 @@ def main():
         "(proportional set sizes, sampled every 0.2 s)",
         "",
         "Start-up:",
-        f"- cold `spinup run` with an empty kernel cache (compiles): {cold:.1f} s; "
+        f"- cold `spinup sweep configs/table3.toml` with an empty kernel cache (numba "
+        f"compiles the batched kernel, then the prebuilt module is built): {cold_sweep:.1f} s",
+        f"- warm, the same sweep: {warm_sweep:.2f} s with the prebuilt module "
+        f"({aot.status()}), {jit_sweep:.2f} s from numba's cache (SPINUP_AOT=0); "
+        f"importing its dependencies (`{SWEEP_IMPORTS}`): {imports:.2f} s",
+        f"- cold `spinup run` after it (numba compiles the one-landing kernel): {cold:.1f} s; "
         f"the same run warm: {warm:.2f} s",
         f"- `spinup --help`: {helps:.2f} s; `spinup check configs/table3.toml`: {check:.2f} s "
         "(neither imports numba)",

@@ -33,8 +33,9 @@ MIN_CHUNK_POINTS = DEFAULT_WIDTH
 TARGET_CHUNKS = 256
 PARENT_POLL = 0.5  # s between a worker's checks that its parent is alive
 # Fewer points than this are solved in this process whatever --workers says:
-# starting worker processes (about a second: imports, loading the kernels)
-# would cost more than sharing a fraction of a second of work saves.
+# starting worker processes (a spawned one imports for 0.2 s, 0.6 s where the
+# kernels run from numba's cache) would cost more than sharing a fraction of a
+# second of work saves.
 IN_PROCESS_POINTS = 5000
 
 
@@ -76,9 +77,10 @@ def _exit_with_parent(parent):
 
 
 def _load_kernels(problem, grid, kernels_lock=None, held=False):
-    # Loading the kernels (on one point) compiles them if the cache is cold.
-    # Spawned processes then take turns (``kernels_lock``): the first compiles
-    # into the cache, the others load what it wrote, and none compiles twice.
+    # Loading the kernels (on one point) compiles and builds them if the cache
+    # is cold (core.aot). Spawned processes then take turns (``kernels_lock``):
+    # the first compiles into the cache, the others load what it wrote, and
+    # none compiles twice.
     # A warm cache every process loads at once. ``held``: the caller took the
     # lock for us. A forked worker has them already.
     take = kernels_lock is not None and not held and not kernels_cached()
@@ -95,7 +97,8 @@ def start_method():
     """How worker processes start here: "fork" if this process runs one thread.
 
     A forked worker has this process's kernels loaded and shares their memory:
-    no import of numba, no cache to load (half a second of CPU per worker).
+    no imports, nothing to load (0.2 s of CPU per spawned worker with the
+    prebuilt kernel, 0.6 s with numba's cache).
     Forking is safe only without other threads, which would leave any lock
     they hold locked in the child forever, so it is chosen only on Linux and
     only while this process runs no other thread, of Python or of a library

@@ -16,6 +16,7 @@ import math
 import os
 import signal
 import sys
+import warnings
 from pathlib import Path
 
 import click
@@ -309,6 +310,16 @@ def show(parquet_path, values, rows, columns_axis, fmt):
     click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
 
 
+_python_format_warning = warnings.formatwarning
+
+
+def _format_warning(message, category, filename, lineno, line=None):
+    # Ours say what to do in words ("spinup: ..."); a source line would add nothing.
+    if str(message).startswith("spinup: "):
+        return f"{message}\n"
+    return _python_format_warning(message, category, filename, lineno, line)
+
+
 def entry_point():
     """The ``spinup`` executable: the command, then a quick exit.
 
@@ -318,11 +329,12 @@ def entry_point():
     (:func:`spinup_cli.chunks.start_method`). A value the user set is kept.
 
     The interpreter's last garbage collection walks every object numba made
-    loading the kernels (0.2 s of each sweep here); freezing them first skips
-    that walk. Files are all closed by then, and nothing of ours needs it.
+    where the kernels ran from its cache (0.2 s of each sweep here); freezing
+    them first skips that walk. Files are all closed by then, and nothing of ours needs it.
     """
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("JE_ARROW_MALLOC_CONF", "background_thread:false")
+    warnings.formatwarning = _format_warning
     try:
         main()
     finally:
