@@ -3,9 +3,11 @@
 import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -98,17 +100,39 @@ def test_warm_sweep_does_not_import_numba(prebuilt, tmp_path):
     assert done.stdout.splitlines()[-1] == "False", done.stdout + done.stderr
 
 
-def test_a_failed_build_is_recorded_once_and_numba_runs(monkeypatch, tmp_path):
+@pytest.fixture
+def module_in(monkeypatch, tmp_path):
+    """The prebuilt module's place moved into tmp_path."""
     path = tmp_path / "aot-key" / aot.module_path().name
     monkeypatch.setattr(aot, "module_path", lambda: path)
     monkeypatch.setattr(aot, "folder", lambda: path.parent)
+    return path
+
+
+@pytest.mark.parametrize("checked", [False, True], ids=["compiler-check-fails", "compile-fails"])
+def test_a_failed_build_is_recorded_once_and_numba_runs(monkeypatch, module_in, checked):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # pycc's pending-deprecation notice
+        from numba.pycc.platform import external_compiler_works
+
+    path = module_in
+    pycc_folders = set(Path(tempfile.gettempdir()).glob("pycc-build-*"))
+    # pycc checks the C compiler once per process; where that check passed
+    # the build fails later, inside pycc's own temporary folder.
+    external_compiler_works.cache_clear()
+    if checked and not external_compiler_works():
+        pytest.skip("no C compiler here to pass pycc's check")
     monkeypatch.setenv("CC", "/bin/false")  # a C compiler that cannot compile
-    with pytest.warns(RuntimeWarning, match="could not be built"):
-        assert aot._prebuilt() is None
+    try:
+        with pytest.warns(RuntimeWarning, match="could not be built"):
+            assert aot._prebuilt() is None
+    finally:
+        external_compiler_works.cache_clear()
     reason = (path.parent / aot.FAILED).read_text()
     assert reason.count("\n") == 1 and "compile" in reason.lower(), reason  # one line
     assert aot.status().startswith("failed: ")
     assert [f.name for f in path.parent.iterdir()] == [aot.FAILED]  # nothing half-built
+    assert set(Path(tempfile.gettempdir()).glob("pycc-build-*")) == pycc_folders
 
     def no_second_try(_):
         raise AssertionError("built again after a recorded failure")
@@ -116,6 +140,13 @@ def test_a_failed_build_is_recorded_once_and_numba_runs(monkeypatch, tmp_path):
     monkeypatch.setattr(aot, "_build", no_second_try)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
+        assert aot._prebuilt() is None
+
+
+def test_a_module_that_does_not_load_falls_back_to_numba(module_in):
+    module_in.parent.mkdir()
+    module_in.write_bytes(b"not an ELF file")
+    with pytest.warns(RuntimeWarning, match="could not be loaded"):
         assert aot._prebuilt() is None
 
 

@@ -15,12 +15,14 @@ written into that folder, once, and the kernels run from numba's cache as
 before. ``SPINUP_AOT=0`` keeps to numba's cache.
 """
 
+import functools
 import hashlib
 import importlib.machinery
 import importlib.util
 import os
 import shutil
 import tempfile
+import threading
 import warnings
 from contextlib import contextmanager
 from pathlib import Path
@@ -31,6 +33,7 @@ from .target import host_target
 MODULE = "spinup_batch"  # the extension's name: its init function is PyInit_<MODULE>
 FAILED = "build-failed.txt"
 _KERNEL = {}  # this process's batched kernel, once chosen
+_CHOOSING = threading.Lock()  # threads of one process (a Dask worker's) build once
 
 
 def enabled():
@@ -38,27 +41,22 @@ def enabled():
     return os.environ.get("SPINUP_AOT", "1") != "0"
 
 
+@functools.cache
 def build_key():
     """16 hex digits over what the module's machine code depends on.
 
-    The kernel sources, the numba that compiles them (where it is installed
-    and when: read without importing it), the CPU target of
-    :func:`.target.host_target`, and the Python ABI of the extension.
+    The kernel sources; the numba that compiles them and the numpy whose C
+    API its runtime is built against (where each is installed and when, read
+    without importing them); the CPU target of :func:`.target.host_target`;
+    the Python ABI of the extension. Read once per process, like the sources.
     """
-    numba_spec = importlib.util.find_spec("numba")
-    stat = os.stat(numba_spec.origin)
-    cpu, features = host_target()
-    salt = "\n".join(
-        [
-            numba_spec.origin,
-            str(stat.st_mtime_ns),
-            str(stat.st_size),
-            cpu,
-            features,
-            importlib.machinery.EXTENSION_SUFFIXES[0],
-        ]
-    )
-    return hashlib.sha256(kernel_sources_hash(salt=salt).encode()).hexdigest()[:16]
+    salt = []
+    for package in ("numba", "numpy"):
+        origin = importlib.util.find_spec(package).origin
+        stat = os.stat(origin)
+        salt += [origin, str(stat.st_mtime_ns), str(stat.st_size)]
+    salt += [*host_target(), importlib.machinery.EXTENSION_SUFFIXES[0]]
+    return hashlib.sha256(kernel_sources_hash(salt="\n".join(salt)).encode()).hexdigest()[:16]
 
 
 def folder():
@@ -89,8 +87,9 @@ def batch_kernel():
     one difference: the prebuilt function takes exactly one solver setting
     (``solvers`` a 1-tuple), as sweeps pass.
     """
-    if "kernel" not in _KERNEL:
-        _KERNEL["kernel"] = _prebuilt() or _jitted()
+    with _CHOOSING:
+        if "kernel" not in _KERNEL:
+            _KERNEL["kernel"] = _prebuilt() or _jitted()
     return _KERNEL["kernel"]
 
 
@@ -128,27 +127,38 @@ def _prebuilt():
     if not enabled():
         return None
     path = module_path()
+    failed = path.parent / FAILED
     if not path.exists():
-        if (path.parent / FAILED).exists():
+        if failed.exists():
             return None
         try:
             _build(path)
         except Exception as exc:  # noqa: BLE001 - any failure falls back the same way
             reason = " ".join(f"{type(exc).__name__}: {exc}".split())  # one line
-            path.parent.mkdir(parents=True, exist_ok=True)
-            (path.parent / FAILED).write_text(reason + "\n")
-            warnings.warn(
-                f"spinup: the kernels' prebuilt module could not be built ({reason}); "
-                "they run from numba's cache, with half a second more start-up per process. "
-                f"Delete {path.parent} to try again.",
-                RuntimeWarning,
-                stacklevel=3,
-            )
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                failed.write_text(reason + "\n")  # so that later runs do not try again
+            except OSError:
+                pass
+            _warn(f"could not be built ({reason})", path.parent)
             return None
-    spec = importlib.util.spec_from_file_location(MODULE, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.integrate_points
+    try:
+        spec = importlib.util.spec_from_file_location(MODULE, path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module.integrate_points
+    except (ImportError, OSError, AttributeError) as exc:
+        _warn(f"could not be loaded ({type(exc).__name__}: {exc})", path.parent)
+        return None
+
+
+def _warn(what, folder):
+    warnings.warn(
+        f"spinup: the kernels' prebuilt module {what}; they run from numba's cache, "
+        f"with half a second more start-up per process. Delete {folder} to build it again.",
+        RuntimeWarning,
+        stacklevel=4,
+    )
 
 
 def _build(path):
@@ -191,7 +201,7 @@ def _build(path):
         compiler.output_dir = str(scratch)
         compiler.target_cpu = cpu
         compiler.export("integrate_points", signature)(exported)
-        with _pycc_options(features):
+        with _pycc_options(features, scratch):
             compiler.compile()
         os.replace(scratch / compiler.output_file, path)
     finally:
@@ -199,13 +209,14 @@ def _build(path):
 
 
 @contextmanager
-def _pycc_options(features):
-    """Two options numba's pycc does not take, set for one build.
+def _pycc_options(features, scratch):
+    """Three options numba's pycc does not take, set for one build.
 
     The exported function releases the GIL around the kernel, as numba's
     ``nogil=True`` does (a thread of the parent solves chunks while its main
-    thread writes them), and the CPU features are the JIT's, so that both
-    builds use the same vector width.
+    thread writes them); the CPU features are the JIT's, so that both builds
+    use the same vector width; and pycc's temporary folder, which it leaves
+    behind when the C compiler fails, is made in ``scratch``.
     """
     from numba.core.codegen import AOTCPUCodegen
     from numba.pycc import compiler
@@ -215,10 +226,11 @@ def _pycc_options(features):
             super().__init__(*args, **kwargs)
             self.release_gil = True
 
-    saved = compiler.Flags, AOTCPUCodegen._customize_tm_features
+    saved = compiler.Flags, AOTCPUCodegen._customize_tm_features, tempfile.tempdir
     compiler.Flags = ReleasingGil
     AOTCPUCodegen._customize_tm_features = lambda self: features
+    tempfile.tempdir = str(scratch)
     try:
         yield
     finally:
-        compiler.Flags, AOTCPUCodegen._customize_tm_features = saved
+        compiler.Flags, AOTCPUCodegen._customize_tm_features, tempfile.tempdir = saved
