@@ -1,5 +1,6 @@
 """The prebuilt batched kernel (core.aot) against numba's own (issue 5)."""
 
+import os
 import shutil
 import subprocess
 import sys
@@ -98,6 +99,20 @@ def test_warm_sweep_does_not_import_numba(prebuilt, tmp_path):
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=300
     )
     assert done.stdout.splitlines()[-1] == "False", done.stdout + done.stderr
+
+
+def test_sweep_files_are_the_same_from_either_kernel(prebuilt, tmp_path):
+    files = {}
+    for choice in ("1", "0"):
+        files[choice] = tmp_path / f"aot-{choice}.parquet"
+        args = ["sweep", "configs/table3.toml", "--output", str(files[choice]), "--quiet"]
+        subprocess.run(
+            [sys.executable, "-m", "spinup_cli", *args],
+            env={**os.environ, "SPINUP_AOT": choice},
+            check=True,
+            timeout=300,
+        )
+    assert files["1"].read_bytes() == files["0"].read_bytes()
 
 
 @pytest.fixture
