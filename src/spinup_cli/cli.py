@@ -330,7 +330,8 @@ def entry_point():
 
     The interpreter's last garbage collection walks every object numba made
     where the kernels ran from its cache (0.2 s of each sweep here); freezing
-    them first skips that walk. Files are all closed by then, and nothing of ours needs it.
+    them first skips that walk. Files are all closed by then, and nothing of
+    ours needs it.
     """
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("JE_ARROW_MALLOC_CONF", "background_thread:false")

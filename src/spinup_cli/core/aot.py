@@ -182,17 +182,17 @@ def _build(path):
         # (error_model="numpy", see _jit.py); its code is linked in.
         integrate_points(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width)
 
-    model = LandingModel(*[0.0] * 17, 0, 0, 0)
-    solver = SolverSettings(0, *[0.0] * 6)
-    vector, matrix = np.zeros(1), np.zeros((1, 1))
-    signature = numba.void(
-        *map(
-            numba.typeof,
-            (model, (solver,), vector.astype(np.int64), vector, vector, vector, matrix),
-        ),
-        numba.typeof(matrix.astype(np.int64)),
-        numba.int64,
+    # Arguments of the types landing.solve_points passes, one solver setting.
+    arguments = (
+        LandingModel(*[0.0] * 17, 0, 0, 0),
+        (SolverSettings(0, *[0.0] * 6),),
+        np.zeros(1, dtype=np.int64),  # solver_of
+        *[np.zeros(1)] * 3,  # speeds, sinks, omega0s
+        np.zeros((1, 4)),
+        np.zeros((1, 3), dtype=np.int64),
+        64,  # width
     )
+    signature = numba.void(*map(numba.typeof, arguments))
     cpu, features = host_target()
     path.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix="build-", dir=path.parent))
@@ -216,7 +216,9 @@ def _pycc_options(features, scratch):
     ``nogil=True`` does (a thread of the parent solves chunks while its main
     thread writes them); the CPU features are the JIT's, so that both builds
     use the same vector width; and pycc's temporary folder, which it leaves
-    behind when the C compiler fails, is made in ``scratch``.
+    behind when the C compiler fails, is made in ``scratch`` (so would other
+    threads' temporary files, for the seconds of the build: spinup has none
+    then).
     """
     from numba.core.codegen import AOTCPUCodegen
     from numba.pycc import compiler
