@@ -333,6 +333,8 @@ def main():
         f"- versions: Python {platform.python_version()}, numpy {np.__version__}, "
         f"numba {numba.__version__}, scipy {scipy.__version__}, spinup {spinup_cli.__version__}",
         f"- vectors: {vector_width()} (spinup_cli.core._jit.prefer_512_bit_vectors)",
+        f"- batched kernel: the prebuilt module (spinup_cli.core.aot, {aot.status()}) "
+        "unless a row says numba's cache",
         "",
         "| what | per landing | vs scipy |",
         "|---|---|---|",
