@@ -1,7 +1,6 @@
 """The prebuilt batched kernel (core.aot) against numba's own (issue 5)."""
 
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -21,13 +20,20 @@ from spinup_cli.core.types import STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 from spinup_cli.parameters import landing_model, solver_settings
 
 
+def pycc_compiler_check():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # pycc's pending-deprecation notice
+        from numba.pycc.platform import external_compiler_works
+    return external_compiler_works
+
+
 @pytest.fixture(scope="module")
 def prebuilt():
     """The prebuilt function, built here if this machine has none yet."""
     kernel = aot.batch_kernel()
     state = aot.status()
-    if state.startswith("failed") and not (shutil.which("cc") or shutil.which("gcc")):
-        pytest.skip(f"no C compiler to build the prebuilt module: {state}")
+    if state.startswith("failed") and not pycc_compiler_check()():
+        pytest.skip(f"no working C compiler to build the prebuilt module: {state}")
     assert state == "built", state
     assert kernel is not integrate_points
     return kernel
@@ -126,10 +132,7 @@ def module_in(monkeypatch, tmp_path):
 
 @pytest.mark.parametrize("checked", [False, True], ids=["compiler-check-fails", "compile-fails"])
 def test_a_failed_build_is_recorded_once_and_numba_runs(monkeypatch, module_in, checked):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # pycc's pending-deprecation notice
-        from numba.pycc.platform import external_compiler_works
-
+    external_compiler_works = pycc_compiler_check()
     path = module_in
     pycc_folders = set(Path(tempfile.gettempdir()).glob("pycc-build-*"))
     # pycc checks the C compiler once per process; where that check passed
