@@ -152,10 +152,10 @@ def _prebuilt():
         return None
 
 
-def _warn(what, folder):
+def _warn(what, where):
     warnings.warn(
         f"spinup: the kernels' prebuilt module {what}; they run from numba's cache, "
-        f"with half a second more start-up per process. Delete {folder} to build it again.",
+        f"with half a second more start-up per process. Delete {where} to build it again.",
         RuntimeWarning,
         stacklevel=4,
     )
