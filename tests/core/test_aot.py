@@ -126,7 +126,6 @@ def module_in(monkeypatch, tmp_path):
     """The prebuilt module's place moved into tmp_path."""
     path = tmp_path / "aot-key" / aot.module_path().name
     monkeypatch.setattr(aot, "module_path", lambda: path)
-    monkeypatch.setattr(aot, "folder", lambda: path.parent)
     return path
 
 

@@ -59,21 +59,20 @@ def build_key():
     return hashlib.sha256(kernel_sources_hash(salt="\n".join(salt)).encode()).hexdigest()[:16]
 
 
-def folder():
-    return cache_root() / f"aot-{build_key()}"
-
-
 def module_path():
-    return folder() / (MODULE + importlib.machinery.EXTENSION_SUFFIXES[0])
+    """Where the module lives; the failure record goes beside it."""
+    name = MODULE + importlib.machinery.EXTENSION_SUFFIXES[0]
+    return cache_root() / f"aot-{build_key()}" / name
 
 
 def status():
     """``"built"``, ``"failed: <reason>"``, ``"not built"`` or ``"off"``."""
     if not enabled():
         return "off"
-    if module_path().exists():
+    path = module_path()
+    if path.exists():
         return "built"
-    failed = folder() / FAILED
+    failed = path.parent / FAILED
     if failed.exists():
         return "failed: " + failed.read_text().strip()
     return "not built"
