@@ -37,6 +37,7 @@ from spinup_cli.landing import Problem, solve_points  # noqa: E402
 
 import oracle  # noqa: E402
 
+NO_ABORT = np.zeros(1, dtype=np.int64)  # the kernels' abort flag, never set here
 SWEEP_POINTS = int(os.environ.get("SPINUP_BENCH_POINTS", "100000"))
 SPINUP = [str(ROOT / ".venv/bin/spinup")]
 
@@ -60,13 +61,13 @@ def scipy_rk45():
 
 def one_landing(problem):
     omega0 = 0.0
-    integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False)
+    integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False, NO_ABORT)
     n = 200
     return (
         best_of(
             3,
             lambda: [
-                integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False)
+                integrate_landing(problem.model, problem.solver, 75.6, 2.0, omega0, False, NO_ABORT)
                 for _ in range(n)
             ],
         )

@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -11,6 +12,8 @@ from click.testing import CliRunner
 
 from spinup_cli import __version__
 from spinup_cli.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def invoke(*args):
@@ -91,6 +94,25 @@ BAD_CONFIGS = [
     ("[sweep]\nslip_ratio = { start = 0, stop = 1 }\n", "sweep.slip_ratio", ":2:"),
     ("[sweep]\nsink_rate = -2.0\n", "sweep.sink_rate", ":2:"),
     ("[landing\nslip_ratio = 1\n", "not valid TOML", ""),
+    # Issue 13: values that passed validation and then ran for ever, or gave nonsense.
+    ("[aircraft]\nmass = inf\n", "aircraft.mass", ":2:"),
+    ("[friction]\nsigma0 = nan\n", "friction.sigma0", ":2:"),
+    ("[solver]\nduration = inf\n", "solver.duration", ":2:"),
+    ("[solver]\nduration = 1e9\n", "solver.duration", ":2:"),
+    ('[solver]\nmethod = "fixed"\nstep = 3.0\n', "solver.step", ":3:"),
+    ('[solver]\nmethod = "fixed"\nstep = 1e-9\n', "solver.duration", ":1:"),
+    ("[solver]\nmax_steps = 0\n", "solver.max_steps", ":2:"),
+    ("[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 1 }\n", "sweep.slip_ratio", ":2:"),
+    ("[sweep]\ntouchdown_speed = [70.0, 80.0, 70.0]\n", "sweep.touchdown_speed", ":2:"),
+    ("[sweep]\nsink_rate = { start = 1.0, stop = 1.0, num = 3 }\n", "sweep.sink_rate", ":2:"),
+    ("[tire]\nradius = 0.25\n", "tire.radius", ":2:"),
+    (
+        "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 10000000 }\n"
+        "touchdown_speed = { start = 50.0, stop = 100.0, num = 10000000 }\n"
+        "sink_rate = { start = 0.0, stop = 3.0, num = 10000000 }\n",
+        "sweep",
+        ":1:",
+    ),
 ]
 
 
@@ -143,7 +165,9 @@ def test_show_pivots_a_sweep(tmp_path):
     result = invoke("show", out)
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
-    assert lines[0] == "wear by slip_ratio (rows) and touchdown_speed (columns)"
+    assert lines[0] == (
+        "wear [N s] by slip_ratio (rows) and touchdown_speed (columns), at sink_rate = 2 m/s"
+    )
     frame = pd.read_parquet(out)
     last = lines[-1].split()
     assert float(last[0]) == 1.0
@@ -171,3 +195,76 @@ def test_commands_import_only_what_they_need(tmp_path, args, module):
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=300
     )
     assert result.stdout.splitlines()[-1] == "False", result.stdout + result.stderr
+
+
+def test_unknown_keys_get_the_nearest_valid_one_and_the_docs(tmp_path):
+    config = tmp_path / "typo.toml"
+    config.write_text("[aircraft]\nmas = 3.0\n")
+    result = invoke("check", config)
+    assert result.exit_code == 2
+    assert "did you mean 'mass'?" in result.output
+    assert "docs/configuration.md" in result.output and "INTERFACE" not in result.output
+    assert (ROOT / "docs/configuration.md").exists()
+    config.write_text("[tyre]\nradius = 0.6\n")
+    assert "did you mean 'tire'?" in invoke("check", config).output
+
+
+def test_a_byte_order_mark_is_read_as_utf8(tmp_path):
+    config = tmp_path / "bom.toml"
+    config.write_bytes("\ufeff[aircraft]\nmass = 250000.0\n".encode())
+    result = invoke("check", config)
+    assert result.exit_code == 0, result.output
+    assert "mass = 250000.0" in result.output
+
+
+def test_check_prints_toml_values_not_python_ones():
+    result = invoke("check", "configs/baseline.toml")
+    assert result.exit_code == 0
+    assert 'name = "Boeing 747-400"' in result.output
+    assert "None" not in result.output and "'" not in result.output
+    assert "# inertia: not set" in result.output
+
+
+def test_check_sizes_a_huge_grid_without_memory(tmp_path):
+    """10^18 points: its size, a run time and an output size, in bounded memory."""
+    config = tmp_path / "huge.toml"
+    config.write_text(
+        "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 1000000 }\n"
+        "touchdown_speed = { start = 50.0, stop = 100.0, num = 1000000 }\n"
+        "sink_rate = { start = 0.0, stop = 3.0, num = 1000000 }\n"
+    )
+    code = (
+        "import resource, sys\nfrom spinup_cli.cli import main\n"
+        f"try:\n    main(['check', {str(config)!r}])\nexcept SystemExit as exit:\n"
+        "    assert not exit.code, exit\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True
+    )
+    lines = done.stdout.splitlines()
+    assert "[grid] 1000000000000000000 points" in done.stdout
+    assert "[cost] run time: " in done.stdout
+    assert "[cost] output: at most " in done.stdout and " TB " in done.stdout
+    assert int(lines[-1]) < 400, lines[-1]  # MiB at its peak, axes of a million values included
+
+
+def test_check_warns_when_the_tire_would_bottom_on_its_rim(tmp_path):
+    baseline = invoke("check", "configs/baseline.toml")
+    # The paper's own baseline: eq. 2 at 2 m/s gives 684 kN, 0.40 m of deflection.
+    assert "touchdown load at a sink rate of 2 m/s" in baseline.output
+    assert "rim" in baseline.output and "0.367 m" in baseline.output
+    # An A320-like mass on 4 wheels with the 747's gear left in: 2.7 MN at touchdown
+    # would leave a rolling radius of 0.093 m, below the 0.255 m rim.
+    a320ish = tmp_path / "a320.toml"
+    a320ish.write_text("[aircraft]\nmass = 64500.0\nmain_gear_wheels = 4\n")
+    result = invoke("check", a320ish)
+    assert result.exit_code == 0
+    assert "touchdown load at a sink rate of 2 m/s (2.736e+06 N)" in result.output
+    assert "the static load" not in result.output
+    two_wheels = tmp_path / "two.toml"
+    two_wheels.write_text("[aircraft]\nmain_gear_wheels = 2\n")
+    assert "the static load m g / n (1.451e+06 N)" in invoke("check", two_wheels).output
+    calm = tmp_path / "calm.toml"
+    calm.write_text("[landing]\nsink_rate = 0.5\n")
+    assert "warning" not in invoke("check", calm).output

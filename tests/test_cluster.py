@@ -18,7 +18,7 @@ from distributed import Client, LocalCluster
 from spinup_cli.cli import main
 from spinup_cli.cluster import DaskCluster
 from spinup_cli.config import parse_config
-from spinup_cli.sweep import sweep
+from spinup_cli.orchestration import sweep
 
 from processes import alive, spinup, wait_for_chunks
 
@@ -130,7 +130,7 @@ def test_failed_points_are_rows_on_a_cluster_too(cluster, tmp_path):
     local = tmp_path / "l.parquet"
     assert invoke("sweep", config, "--output", local, "--workers", 1).exit_code == 1
     assert out.read_bytes() == local.read_bytes()
-    assert pd.read_parquet(out).status.tolist()[1].startswith("the state became non-finite")
+    assert pd.read_parquet(out).status.tolist()[1].startswith("a fixed step's error estimate")
 
 
 def test_worker_killed_mid_sweep_still_gives_the_local_file(reference, tmp_path):

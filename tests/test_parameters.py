@@ -9,7 +9,7 @@ from oracle import inertia, static_radius
 
 
 def test_baseline_derived_values():
-    config, _ = load_config("configs/baseline.toml")
+    config = load_config("configs/baseline.toml")
     d = derived_values(config)
     assert round(d["static_load"] / 1e3, 2) == 181.33  # kN per tire
     assert round(d["static_rolling_radius"], 3) == 0.586  # m
@@ -20,7 +20,7 @@ def test_baseline_derived_values():
 
 
 def test_baseline_file_is_the_default():
-    config, _ = load_config("configs/baseline.toml")
+    config = load_config("configs/baseline.toml")
     default = parse_config("")
     assert landing_model(config) == landing_model(default)
 

@@ -18,8 +18,8 @@ from spinup_cli.cli import main
 from spinup_cli.config import load_config, parse_config
 from spinup_cli.grid import Grid
 from spinup_cli.landing import run_landing
+from spinup_cli.orchestration import _manifest, sweep, sweep_to_file
 from spinup_cli.storage import Checkpoints, read_metadata
-from spinup_cli.sweep import _manifest, sweep, sweep_to_file
 
 from processes import alive, children, cmdline, spinup, wait_for_chunks
 
@@ -62,13 +62,13 @@ def test_workers_give_identical_files(write_config, tmp_path):
     config = write_config(SMALL)
     cli = tmp_path / "cli.parquet"
     assert invoke("sweep", config, "--output", cli, "--quiet").exit_code == 0
-    loaded, text = load_config(config)
+    loaded = load_config(config)
     for workers in (1, 2, 3):
         # in_process_points=0: worker processes even for this small grid;
         # spawned (the test process runs threads; the CLI's forks are below).
         out = tmp_path / f"w{workers}.parquet"
         backend = LocalProcesses(workers, in_process_points=0, start_method="spawn")
-        sweep_to_file(loaded, text, out, backend=backend)
+        sweep_to_file(loaded, out, backend=backend)
         assert out.read_bytes() == cli.read_bytes()
     pd.testing.assert_frame_equal(
         pd.read_parquet(cli),
@@ -154,7 +154,8 @@ def test_failed_points_keep_their_rows(write_config, tmp_path):
     assert result.exit_code == 1
     assert "1 failed" in result.output
     frame = pd.read_parquet(out)
-    assert list(frame.status) == ["ok", "the state became non-finite (NaN or inf)"]
+    assert frame.status[0] == "ok"
+    assert frame.status[1].startswith("a fixed step's error estimate exceeded the tolerances")
     assert frame.wear.isna().tolist() == [False, True]
 
 
@@ -228,7 +229,7 @@ def test_resume_refuses_checkpoints_cut_into_other_chunks(write_config, tmp_path
     """Checkpoints of the same config from a version that cut other chunks."""
     config = write_config(RESUMABLE)
     out = tmp_path / "old.parquet"
-    parsed, _ = load_config(config)
+    parsed = load_config(config)
     manifest = _manifest(parsed, ChunkPlan.for_grid(Grid.from_config(parsed)))
     Checkpoints(out).start({**manifest, "chunk_points": 21, "version": "0.0.9"})
     before = sorted(tmp_path.rglob("*"))

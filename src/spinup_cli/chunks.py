@@ -22,6 +22,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolE
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
+from .cancel import AbortFlag, call_interruptibly
 from .core.types import DEFAULT_WIDTH
 from .landing import kernels_cached, solve_points
 
@@ -64,6 +65,27 @@ class ChunkPlan:
         return stop - start
 
 
+class PendingChunks:
+    """The chunks of a plan still to solve, in order, without a list of them.
+
+    A grid of 10^18 points has 10^14 chunks: this is a range less the few
+    already done, so memory does not grow with the grid.
+    """
+
+    def __init__(self, plan, done=()):
+        self.plan, self.done = plan, frozenset(done)
+
+    def __iter__(self):
+        return (c for c in range(self.plan.count) if c not in self.done)
+
+    def __len__(self):
+        return self.plan.count - len(self.done)
+
+    @property
+    def points(self):
+        return self.plan.points - sum(self.plan.size(c) for c in self.done)
+
+
 # Worker side: the problem is sent once per process, then only chunk indices.
 _WORKER = {}
 
@@ -76,21 +98,14 @@ def _exit_with_parent(parent):
     os._exit(1)
 
 
-def _load_kernels(problem, grid, kernels_lock=None, held=False):
-    # Loading the kernels (on one point) compiles and builds them if the cache
-    # is cold (core.aot). Spawned processes then take turns (``kernels_lock``):
-    # the first compiles into the cache, the others load what it wrote, and
-    # none compiles twice.
-    # A warm cache every process loads at once. ``held``: the caller took the
-    # lock for us. A forked worker has them already.
-    take = kernels_lock is not None and not held and not kernels_cached()
-    if take:
-        kernels_lock.acquire()
-    try:
-        solve_points(problem, *grid.points(0, 1))
-    finally:
-        if held or take:
-            kernels_lock.release()
+def load_kernels(problem, grid):
+    """Load the batched kernel, by solving one point; compiles it if the cache is cold.
+
+    In the main thread, before any worker starts: Ctrl-C reaches a compile
+    there, and every worker then finds the kernels cached (a forked one has
+    them already).
+    """
+    solve_points(problem, *grid.points(0, 1))
 
 
 def start_method():
@@ -111,14 +126,14 @@ def start_method():
     return "fork" if alone else "spawn"
 
 
-def _init_worker(problem, grid, plan, parent, kernels_lock):
+def _init_worker(problem, grid, plan, parent):
     # The parent decides when to stop (a forked worker would otherwise have
     # its handlers, which turn SIGTERM into KeyboardInterrupt).
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     _WORKER.update(problem=problem, grid=grid, plan=plan)
-    _load_kernels(problem, grid, kernels_lock)
+    load_kernels(problem, grid)
     # What loading made lives as long as the process: keep the garbage
     # collector off it, here and in the interpreter's last collection at exit,
     # which would otherwise walk it for 0.2 s while the parent waits.
@@ -129,12 +144,13 @@ def _solve_chunk_in_worker(chunk):
     return _solve_indexed(chunk, **_WORKER)
 
 
-def _solve_indexed(chunk, problem, grid, plan):
-    return chunk, solve_chunk(problem, grid, plan, chunk)
+def _solve_indexed(chunk, problem, grid, plan, abort=None):
+    return chunk, solve_chunk(problem, grid, plan, chunk, abort)
 
 
-def solve_chunk(problem, grid, plan, chunk):
-    return solve_points(problem, *grid.points(*plan.bounds(chunk)))
+def solve_chunk(problem, grid, plan, chunk, abort=None):
+    """The sweep columns of one chunk; ``abort`` (:class:`~.cancel.AbortFlag`) stops it."""
+    return solve_points(problem, *grid.points(*plan.bounds(chunk)), abort=abort)
 
 
 class BackendUnavailable(Exception):
@@ -150,9 +166,13 @@ class LocalProcesses:
     beside ``workers - 1`` worker processes.
 
     The backend interface, shared with :class:`spinup_cli.cluster.DaskCluster`:
-    ``open()`` (raises :class:`BackendUnavailable`), ``solve(problem, grid,
+    ``open()`` (raises :class:`BackendUnavailable`), ``prepare(problem,
+    grid)`` (loads what this process needs before any chunk: here the
+    kernels; returns whether it had to compile them), ``solve(problem, grid,
     plan, chunks)`` yielding ``(chunk, columns)`` in completion order (raises
-    :class:`ChunksLost`), and ``close()``.
+    :class:`ChunksLost`; ``chunks`` an iterable with ``len`` and ``points``,
+    as :class:`PendingChunks`), and ``close()``. An interrupt
+    (KeyboardInterrupt) stops every worker within about a second.
     """
 
     def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS, start_method=None):
@@ -172,53 +192,51 @@ class LocalProcesses:
     def close(self):
         pass
 
+    def needs_compile(self):
+        """Whether :meth:`prepare` will compile the kernels (a cold cache)."""
+        return not kernels_cached()
+
+    def prepare(self, problem, grid):
+        load_kernels(problem, grid)
+
     def solve(self, problem, grid, plan, chunks):
-        chunks = list(chunks)
-        if not chunks:
+        if not len(chunks):
             return
-        points = sum(plan.size(chunk) for chunk in chunks)
-        self.in_process = self.workers == 1 or len(chunks) == 1 or points < self.in_process_points
+        self.in_process = (
+            self.workers == 1 or len(chunks) == 1 or chunks.points < self.in_process_points
+        )
+        abort = AbortFlag()
         if self.in_process:
+            # In a thread, so that Ctrl-C is handled while a chunk computes.
             for chunk in chunks:
-                yield chunk, solve_chunk(problem, grid, plan, chunk)
+                yield call_interruptibly(_solve_indexed, abort, chunk, problem, grid, plan, abort)
             return
         try:
-            yield from self._fan_out(problem, grid, plan, chunks)
+            yield from self._fan_out(problem, grid, plan, chunks, abort)
         except BrokenProcessPool:
             raise ChunksLost("a worker process died") from None
 
-    def _fan_out(self, problem, grid, plan, chunks):
+    def _fan_out(self, problem, grid, plan, chunks, abort):
         # This process is one of the workers: a thread of its own solves chunks
         # (the kernels release the GIL) beside workers - 1 processes.
         method = self.start_method or start_method()
         context = multiprocessing.get_context(method)
-        if method == "fork":
-            # Loaded before the fork, so that the workers have them too; the
-            # processes are forked before this process starts its thread.
-            _load_kernels(problem, grid)
-            kernels_lock = None
-            here = ThreadPoolExecutor(max_workers=1)
-        else:
-            # Spawned processes start while this process loads the kernels in
-            # its thread, the lock taken here and released there: they are a
-            # few tenths of a second from the lock, and on a cold cache they
-            # load what this process compiled.
-            kernels_lock = context.Lock()
-            kernels_lock.acquire()
-            here = ThreadPoolExecutor(
-                max_workers=1,
-                initializer=_load_kernels,
-                initargs=(problem, grid, kernels_lock, True),
-            )
+        # Loaded before the fork, so that forked workers have them too (the
+        # processes are forked before this process starts its thread), and so
+        # that spawned ones find them cached.
+        load_kernels(problem, grid)
+        here = ThreadPoolExecutor(max_workers=1)
         there = ProcessPoolExecutor(
             max_workers=self.workers - 1,
             mp_context=context,
             initializer=_init_worker,
-            initargs=(problem, grid, plan, os.getpid(), kernels_lock),
+            initargs=(problem, grid, plan, os.getpid()),
         )
         # Two chunks in hand per worker, so that none waits for this process
         # between chunks. Executors start at their first submit: forks first.
-        solve_here = functools.partial(_solve_indexed, problem=problem, grid=grid, plan=plan)
+        solve_here = functools.partial(
+            _solve_indexed, problem=problem, grid=grid, plan=plan, abort=abort
+        )
         lanes = {here: (solve_here, 2), there: (_solve_chunk_in_worker, 2 * (self.workers - 1))}
         starts = [there, here] if method == "fork" else [here, there]
         queue = iter(chunks)
@@ -245,6 +263,21 @@ class LocalProcesses:
             finished = True
         finally:
             # After the last chunk the processes exit in their own time while
-            # the caller finishes its file; on an error they are waited for.
+            # the caller finishes its file. Otherwise (an interrupt, a lost
+            # worker, the caller gone) nothing they compute is wanted: this
+            # process's thread stops at its next step, the processes are killed.
+            if not finished:
+                abort.set()
+                _kill_workers(there)
             for executor in lanes:
                 executor.shutdown(wait=not finished, cancel_futures=True)
+
+
+def _kill_workers(executor):
+    # ProcessPoolExecutor waits for running tasks however long they take;
+    # its processes are reachable only through this attribute.
+    for process in list((getattr(executor, "_processes", None) or {}).values()):
+        try:
+            process.kill()
+        except (OSError, ValueError, AttributeError):
+            pass

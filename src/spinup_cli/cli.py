@@ -1,9 +1,9 @@
-"""The ``spinup`` command line (INTERFACE.md).
+"""The ``spinup`` command line (docs/cli.md).
 
 Exit status: 0 done; 1 the sweep ran but some points failed (marked in the
 output); 2 bad usage or a bad config, nothing run and nothing written;
-3 a sweep stopped early (a worker died, the Dask scheduler went away), completed
-chunks kept for --resume;
+3 a sweep stopped early (a worker died, the Dask scheduler went away, the disk
+is full), completed chunks kept for --resume;
 130 interrupted (Ctrl-C or SIGTERM), completed chunks kept for --resume.
 
 Heavy modules (numba, pandas, pyarrow) are imported inside the commands that
@@ -16,7 +16,9 @@ import math
 import os
 import signal
 import sys
+import time
 import warnings
+from contextlib import contextmanager
 from pathlib import Path
 
 import click
@@ -45,6 +47,32 @@ def _load(path):
         return load_config(path)
     except ConfigError as exc:
         raise BadInput(str(exc)) from None
+
+
+def _say(line):
+    click.echo(f"spinup: {line}", err=True)
+
+
+def _terminate_as_interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+@contextmanager
+def _interruptible():
+    """Ctrl-C and SIGTERM both raise KeyboardInterrupt in the main thread meanwhile.
+
+    Whatever the caller left them as: a background job of a non-interactive
+    shell starts with SIGINT ignored.
+    """
+    previous = {
+        signum: signal.signal(signum, _terminate_as_interrupt)
+        for signum in (signal.SIGINT, signal.SIGTERM)
+    }
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
 
 
 def _writable_target(path, option, suffixes=None):
@@ -98,7 +126,7 @@ def run(config_path, slip, speed, sink, as_json, output):
     """Run one landing and print its summary."""
     from .config import check_axis_value
 
-    config, _ = _load(config_path)
+    config = _load(config_path)
     for option, axis, value in (
         ("--slip", "slip_ratio", slip),
         ("--speed", "touchdown_speed", speed),
@@ -111,9 +139,16 @@ def run(config_path, slip, speed, sink, as_json, output):
                 raise BadInput(f"{option}: {exc}") from None
     if output is not None:
         output = _writable_target(output, "--output", (".parquet", ".csv"))
-    from .landing import run_landing
+    from .landing import landing_kernel_cached, run_landing
 
-    result = run_landing(config, slip, speed, sink, history=output is not None)
+    try:
+        with _interruptible():
+            if not landing_kernel_cached():
+                _say("compiling the one-landing kernel for this machine, once (10-30 s)")
+            result = run_landing(config, slip, speed, sink, history=output is not None)
+    except KeyboardInterrupt:
+        _say("interrupted; nothing was written")
+        sys.exit(EXIT_INTERRUPTED)
     if output is not None:
         from .storage import write_history
 
@@ -134,22 +169,87 @@ def run(config_path, slip, speed, sink, as_json, output):
         sys.exit(EXIT_FAILED_POINTS)
 
 
+def _toml_value(value):
+    """A resolved value as TOML writes it (strings quoted, lists bracketed)."""
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, dict):
+        return "{ " + ", ".join(f"{k} = {_toml_value(v)}" for k, v in value.items()) + " }"
+    if isinstance(value, list):
+        return "[" + ", ".join(map(_toml_value, value)) + "]"
+    return str(value)
+
+
+def _duration(seconds):
+    for unit, size in (("years", 365.25 * 86400), ("days", 86400), ("h", 3600), ("min", 60)):
+        if seconds >= 2 * size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.2g} s"
+
+
+def _size(nbytes):
+    for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if nbytes >= size:
+            return f"{nbytes / size:.3g} {unit}"
+    return f"{nbytes:.0f} B"
+
+
+SAMPLE_LANDINGS = 64  # landings check times to estimate a sweep's run time
+
+
+def _estimate_time(config, grid):
+    """A sentence on how long the grid would run here, from landings timed now."""
+    import numpy as np
+
+    from .chunks import IN_PROCESS_POINTS
+    from .core import aot
+    from .landing import Problem, solve_points
+
+    if aot.status() != "built":
+        return "not estimated: the kernels are not built yet (the first sweep builds them)"
+    n = min(SAMPLE_LANDINGS, grid.size)
+    # Spread over the grid in exact integers (a float would round past its end).
+    spread = [i * (grid.size - 1) // max(n - 1, 1) for i in range(n)]
+    index = np.unique(np.array(spread, dtype=np.int64))
+    problem = Problem.from_config(config)
+    points = grid.points_at(index)
+    solve_points(problem, *(p[:1] for p in points))  # loads the kernel
+    begun = time.perf_counter()
+    solve_points(problem, *points)
+    each = (time.perf_counter() - begun) / len(index)
+    workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
+    return (
+        f"about {_duration(grid.size * each / workers)} on {workers} "
+        f"worker{'s' if workers > 1 else ''} ({each * 1e3:.3g} ms a landing, "
+        f"{len(index)} of its landings timed now)"
+    )
+
+
 @main.command()
 @CONFIG
 @click.option("--points", default=5, show_default=True, help="Grid points to list.")
 def check(config_path, points):
-    """Validate a config; print its parameters, derived values and grid. Runs nothing."""
+    """Validate a config; print its parameters, derived values, grid and its cost. Runs nothing."""
     from .grid import AXIS_NAMES, Grid
-    from .parameters import DERIVED_UNITS, derived_values
+    from .landing import output_columns
+    from .parameters import DERIVED_UNITS, derived_values, validity_warnings
+    from .storage import row_bytes
 
-    config, _ = _load(config_path)
+    config = _load(config_path)
     click.echo(f"{config_path}: valid")
     for table, values in config.resolved().items():
         if table == "sweep":
             continue
         click.echo(f"[{table}]")
         for key, value in values.items():
-            click.echo(f"  {key} = {value!r}")
+            if value is None:
+                click.echo(f"  # {key}: not set")
+            else:
+                click.echo(f"  {key} = {_toml_value(value)}")
     click.echo("[derived]")
     for key, value in derived_values(config).items():
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
@@ -163,6 +263,11 @@ def check(config_path, points):
         )
     if grid.size > points:
         click.echo(f"  ... {grid.size - points} more")
+    click.echo(f"[cost] run time: {_estimate_time(config, grid)}")
+    size = grid.size * row_bytes(output_columns(config))
+    click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
+    for warning in validity_warnings(config):
+        _say(f"warning: {warning}")
 
 
 def _backend(workers, scheduler, scheduler_file):
@@ -188,10 +293,6 @@ def _backend(workers, scheduler, scheduler_file):
 
         return DaskCluster(address=scheduler, scheduler_file=scheduler_file)
     return LocalProcesses(workers)
-
-
-def _terminate_as_interrupt(signum, frame):
-    raise KeyboardInterrupt
 
 
 @main.command()
@@ -226,52 +327,143 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     or --scheduler-file; the file is the same to the bit either way.
     """
     backend = _backend(workers, scheduler, scheduler_file)
-    config, text = _load(config_path)
+    config = _load(config_path)
     if config.sweep is None:
         raise BadInput(f"{config_path}: [sweep] is missing; add it with the axes to sweep")
     if resume and force:
         raise BadInput("--resume and --force exclude each other; choose one")
     output = Path(output if output is not None else config.output.path)
-    if output.is_dir():
-        raise BadInput(f"output {output}: is a folder; give a file name")
     from .grid import Grid
     from .progress import meter
-    from .sweep import SweepError, SweepIncomplete, sweep_to_file
+    from .storage import output_problem
+
+    option = "--output" if ctx_option_given("output") else f"{config_path}: output.path"
+    if output.is_dir():
+        raise BadInput(f"{option} {output}: is a folder; give a file name")
+    problem = output_problem(output)
+    if problem:
+        raise BadInput(f"{option} {output}: {problem}")
+    from .orchestration import SweepError, SweepIncomplete, SweepInterrupted, sweep_to_file
 
     progress = meter(Grid.from_config(config).size, quiet=quiet)
-    # Both signals stop the sweep the same way, whatever the caller left them
-    # as (a background job of a non-interactive shell starts with SIGINT ignored).
-    previous = {
-        signum: signal.signal(signum, _terminate_as_interrupt)
-        for signum in (signal.SIGINT, signal.SIGTERM)
-    }
     try:
-        report = sweep_to_file(
-            config, text, output, resume=resume, force=force, progress=progress, backend=backend
-        )
+        with _interruptible():
+            report = sweep_to_file(
+                config,
+                output,
+                resume=resume,
+                force=force,
+                progress=progress,
+                backend=backend,
+                log=_say,
+            )
     except SweepError as exc:
         raise BadInput(str(exc)) from None
     except SweepIncomplete as exc:
-        click.echo(f"spinup: {exc}", err=True)
+        _say(str(exc))
         sys.exit(EXIT_INCOMPLETE)
-    except KeyboardInterrupt:
-        click.echo(
-            f"spinup: interrupted; completed chunks are kept beside {output}: rerun with --resume",
-            err=True,
-        )
+    except SweepInterrupted as exc:
+        _say(f"interrupted; {exc.kept}")
         sys.exit(EXIT_INTERRUPTED)
-    finally:
-        for signum, handler in previous.items():
-            signal.signal(signum, handler)
-    if not quiet:
-        click.echo(
-            f"spinup: {report.points} points, {report.failures} failed, "
-            f"{report.wall_time:.1f} s, {report.rate:.0f} landings/s on {report.backend} "
-            f"-> {report.output}",
-            err=True,
-        )
+    except KeyboardInterrupt:
+        _say("interrupted")
+        sys.exit(EXIT_INTERRUPTED)
+    _report(report, quiet)
     if report.failures:
         sys.exit(EXIT_FAILED_POINTS)
+
+
+def ctx_option_given(name):
+    from click.core import ParameterSource
+
+    return click.get_current_context().get_parameter_source(name) is ParameterSource.COMMANDLINE
+
+
+def _report(report, quiet):
+    """The sweep's last line; failures are said even with --quiet."""
+    bottomed = f", {report.bottomed} with the tire bottomed on its rim" if report.bottomed else ""
+    if report.already_complete:
+        line = (
+            f"{report.output} is already complete: {report.points} points, "
+            f"{report.failures} failed{bottomed}; nothing to do"
+        )
+    else:
+        compiled = (
+            f" ({report.compile_time:.0f} s of it compiling the kernels)"
+            if report.compile_time
+            else ""
+        )
+        line = (
+            f"{report.points} points, {report.failures} failed{bottomed}, "
+            f"{report.wall_time:.1f} s{compiled}, {report.rate:.0f} landings/s on "
+            f"{report.backend} -> {report.output}"
+        )
+    if not quiet:
+        _say(line)
+    elif report.failures:
+        _say(
+            f"{report.failures} of {report.points} points failed (their status column says "
+            f"why) -> {report.output}"
+        )
+
+
+MAX_SLICES = 20  # slices show prints before it asks for --where
+
+
+def _read_sweep(path):
+    """A sweep file as a DataFrame and its column units; BadInput if it is none."""
+    import pyarrow.parquet as pq
+
+    from .grid import AXIS_NAMES
+
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
+        raise BadInput(f"{path}: not a readable Parquet file ({exc})") from None
+    metadata = table.schema.metadata or {}
+    if b"spinup.config_hash" not in metadata or not set(AXIS_NAMES) <= set(table.column_names):
+        raise BadInput(
+            f"{path}: not a sweep file (no grid axes or spinup metadata; a `spinup run` "
+            "history is shown by any Parquet or CSV reader)"
+        )
+    units = json.loads(metadata.get(b"spinup.units", b"{}"))
+    return table.to_pandas(), units
+
+
+def _with_unit(name, units, value=None):
+    unit = units.get(name, "-")
+    unit = "" if unit == "-" else f" {unit}"
+    if value is None:
+        return f"{name} [{unit.strip()}]" if unit else name
+    return f"{name} = {value:g}{unit}"
+
+
+def _where(frame, axes, conditions):
+    """Rows where each ``AXIS=VALUE`` of ``conditions`` holds; BadInput otherwise."""
+    import numpy as np
+
+    fixed = {}
+    for condition in conditions:
+        axis, sep, text = condition.partition("=")
+        axis = axis.strip()
+        if not sep or axis not in axes:
+            raise BadInput(
+                f"--where {condition}: give AXIS=VALUE with AXIS one of {', '.join(axes)}"
+            )
+        if axis in fixed:
+            raise BadInput(f"--where {condition}: {axis} is fixed twice; give it once")
+        try:
+            value = float(text)
+        except ValueError:
+            raise BadInput(f"--where {condition}: {text!r} is not a number") from None
+        present = np.unique(frame[axis].to_numpy())
+        nearest = present[np.argmin(np.abs(present - value))]
+        if not np.isclose(nearest, value, rtol=1e-9, atol=1e-12):
+            listed = ", ".join(f"{v:g}" for v in present[:20])
+            raise BadInput(f"--where {condition}: {axis} has no such value; it has {listed}")
+        fixed[axis] = nearest
+        frame = frame[frame[axis] == nearest]
+    return frame, fixed
 
 
 @main.command()
@@ -288,26 +480,69 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     default=None,
     help="Axis across the table (default: the other axis that varies).",
 )
+@click.option(
+    "--where",
+    "conditions",
+    multiple=True,
+    metavar="AXIS=VALUE",
+    help="Keep only the points where AXIS has VALUE (repeatable). A grid with more axes "
+    "varying than rows and columns is shown slice by slice.",
+)
 @click.option("--format", "fmt", default=".0f", show_default=True, help="Number format.")
-def show(parquet_path, values, rows, columns_axis, fmt):
-    """Print a sweep file as a table: one value, one axis down, one across."""
-    import pandas as pd
+def show(parquet_path, values, rows, columns_axis, conditions, fmt):
+    """Print a sweep file as tables: one value, one axis down, one across.
 
+    Every other axis is either fixed by the file, fixed by --where, or shown
+    as one table per value (titled with it), up to 20 tables.
+    """
     from .grid import AXIS_NAMES
 
+    frame, units = _read_sweep(parquet_path)
+    axes = [a for a in AXIS_NAMES if a in frame.columns]
+    if values not in frame.columns:
+        raise BadInput(f"--values {values}: no such column; have {', '.join(frame.columns)}")
+    if values in axes:
+        raise BadInput(f"--values {values}: is an axis; tabulate a result column such as wear")
+    for option, name in (("--rows", rows), ("--columns", columns_axis)):
+        if name is not None and name not in axes:
+            raise BadInput(
+                f"{option} {name}: not an axis of the grid; give one of {', '.join(axes)}"
+            )
+    if rows == columns_axis:
+        raise BadInput(f"--rows and --columns are both {rows}; give two different axes")
     try:
-        frame = pd.read_parquet(parquet_path)
-    except Exception as exc:  # noqa: BLE001
-        raise BadInput(f"{parquet_path}: not a readable Parquet file ({exc})") from None
-    for option, name in (("--values", values), ("--rows", rows), ("--columns", columns_axis)):
-        if name is not None and name not in frame.columns:
-            raise BadInput(f"{option} {name}: no such column; have {', '.join(frame.columns)}")
+        format(1.5, fmt)
+    except ValueError:
+        raise BadInput(f"--format {fmt}: not a number format (Python's, e.g. .0f or .3g)") from None
+    frame, fixed = _where(frame, axes, conditions)
     if columns_axis is None:
-        varying = [a for a in AXIS_NAMES if a != rows and frame[a].nunique() > 1]
-        columns_axis = varying[0] if varying else next(a for a in AXIS_NAMES if a != rows)
-    table = frame.pivot_table(index=rows, columns=columns_axis, values=values, aggfunc="first")
-    click.echo(f"{values} by {rows} (rows) and {columns_axis} (columns)")
-    click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
+        others = [a for a in axes if a != rows and a not in fixed]
+        varying = [a for a in others if frame[a].nunique() > 1]
+        columns_axis = (varying or others or [a for a in axes if a != rows])[0]
+    if columns_axis in fixed or rows in fixed:
+        raise BadInput("--where fixes an axis shown as rows or columns; fix another")
+    rest = [a for a in axes if a not in (rows, columns_axis) and a not in fixed]
+    for axis in rest:
+        if frame[axis].nunique() == 1:
+            fixed[axis] = frame[axis].iloc[0]
+    sliced = [a for a in rest if a not in fixed]
+    groups = list(frame.groupby(sliced, sort=True)) if sliced else [((), frame)]
+    if len(groups) > MAX_SLICES:
+        listed = ", ".join(f"{a} ({frame[a].nunique()} values)" for a in sliced)
+        raise BadInput(
+            f"{parquet_path}: {len(groups)} slices of {listed}; choose some with "
+            f"--where {sliced[0]}=VALUE"
+        )
+    title = f"{_with_unit(values, units)} by {rows} (rows) and {columns_axis} (columns)"
+    for key, part in groups:
+        key = key if isinstance(key, tuple) else (key,)
+        at = {**fixed, **dict(zip(sliced, key, strict=True))}
+        where = ", ".join(_with_unit(a, units, at[a]) for a in axes if a in at)
+        click.echo(f"{title}{', at ' + where if where else ''}")
+        table = part.pivot_table(index=rows, columns=columns_axis, values=values, aggfunc="first")
+        click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
+        if len(groups) > 1:
+            click.echo()
 
 
 _python_format_warning = warnings.formatwarning

@@ -4,7 +4,7 @@ The same chunks as a local sweep (:class:`~spinup_cli.chunks.ChunkPlan`), one
 Dask task each, so a chunk costs seconds against Dask's millisecond per-task
 overhead and the file is bit-identical to a local run: every point is solved
 by the same compiled kernel, whichever machine runs it. Results stream back
-in completion order and :mod:`.sweep` checkpoints them as they arrive, so
+in completion order and :mod:`.orchestration` checkpoints them as they arrive, so
 ``--resume``, progress and failures behave as locally.
 
 Dask is optional (``pip install 'spinup-cli[dask]'``): this module imports
@@ -12,6 +12,7 @@ Dask is optional (``pip install 'spinup-cli[dask]'``): this module imports
 spinup_cli on a worker than a local worker process does.
 """
 
+import itertools
 import logging
 import platform
 import uuid
@@ -23,6 +24,7 @@ from .chunks import BackendUnavailable, ChunksLost, solve_chunk
 
 INSTALL_HINT = "pip install 'spinup-cli[dask]'"
 WORKER_WAIT = 60.0  # s a sweep waits for a first worker to join the scheduler
+IN_FLIGHT = 1024  # chunks submitted ahead: more than any cluster's workers take at once
 # The client's parts log tracebacks of their own when the scheduler goes away;
 # the sweep says what happened and what to do in one line instead (exit 3).
 # distributed gives several of its loggers levels of their own, so each is set.
@@ -163,34 +165,46 @@ class DaskCluster:
             logging.getLogger(name).setLevel(level)
         self._log_levels = {}
 
+    def needs_compile(self):
+        return False  # the workers compile, each into its own cache
+
+    def prepare(self, problem, grid):
+        pass
+
     def solve(self, problem, grid, plan, chunks):
         """Yield ``(chunk, columns)`` as the cluster finishes them."""
         from distributed import KilledWorker, as_completed
         from distributed.comm import CommClosedError
 
-        chunks = list(chunks)
-        if not chunks:
+        if not len(chunks):
             return
         client = self.client
         tag = uuid.uuid4().hex[:8]
-        futures = []
+        futures = set()
+        queue = iter(chunks)
+
+        def submit(chunk):
+            future = client.submit(
+                _solve_chunk_task, self.identity, payload, chunk, key=f"spinup-chunk-{chunk}-{tag}"
+            )
+            futures.add(future)
+            return future
+
         try:
             [payload] = client.scatter([(problem, grid, plan)], broadcast=True, hash=False)
-            # Every chunk at once: the scheduler balances them over however many
-            # workers there are, and reschedules those of a worker that is lost.
-            futures = [
-                client.submit(
-                    _solve_chunk_task,
-                    self.identity,
-                    payload,
-                    chunk,
-                    key=f"spinup-chunk-{chunk}-{tag}",
-                )
-                for chunk in chunks
-            ]
-            for future in as_completed(futures, loop=client.loop):
+            # A window of chunks in flight, refilled as they finish: the
+            # scheduler balances them over however many workers there are and
+            # reschedules those of a worker that is lost, and a grid of any
+            # size costs the client the same memory.
+            window = [submit(c) for c in itertools.islice(queue, IN_FLIGHT)]
+            finished = as_completed(window, loop=client.loop)
+            for future in finished:
                 yield future.result()
+                futures.discard(future)
                 future.release()
+                following = next(queue, None)
+                if following is not None:
+                    finished.add(submit(following))
         except (CancelledError, CommClosedError, OSError, TimeoutError) as exc:
             raise ChunksLost(f"the Dask scheduler went away ({type(exc).__name__})") from None
         except KilledWorker as exc:
@@ -200,6 +214,6 @@ class DaskCluster:
         finally:
             if futures and self.client is not None:
                 try:
-                    client.cancel(futures)
+                    client.cancel(list(futures))
                 except Exception:  # noqa: BLE001, S110 - a scheduler already gone
                     pass

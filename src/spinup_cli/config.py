@@ -1,23 +1,35 @@
-"""TOML sweep configs (INTERFACE.md): loading, validation, resolved parameters.
+"""TOML sweep configs: loading, validation, resolved parameters.
 
 Validation is pydantic's: every table forbids unknown keys (a typo must not
-fall back to a default silently), numbers are strict (a string or a boolean
-is not a mass), and every missing key takes the Boeing 747-400 baseline of
-MODEL.md. Any problem becomes one :class:`ConfigError` naming the file, the
-key, its line where it can be found, and what to change.
+fall back to a default silently), numbers are strict and finite (a string, a
+boolean or ``inf`` is not a mass), and every missing key takes the Boeing
+747-400 baseline (docs/configuration.md lists them all). Any problem becomes
+one :class:`ConfigError` naming the file, the key, its line where it can be
+found, and what to change.
 """
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import math
 import re
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+import numpy as np
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from .physics import gear, tire
 
@@ -34,8 +46,13 @@ class ConfigError(ValueError):
         super().__init__(f"{where}: {key}: {message}" if key else f"{where}: {message}")
 
 
+DOCS = "docs/configuration.md"  # every key, its unit and default: named in messages
+MAX_POINTS = 2**63 - 1  # grid indices are int64
+LISTED_VALUES = 100_000  # a longer range is written as its three numbers, not its values
+
+
 class _Table(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True, allow_inf_nan=False)
 
 
 class Aircraft(_Table):
@@ -105,6 +122,10 @@ class Solver(_Table):
     min_step: float = Field(1e-6, gt=0)  # s
     max_step: float = Field(1e-3, gt=0)  # s
     step: float = Field(1e-4, gt=0)  # s, for method = "fixed"
+    # Accepted and rejected steps one landing may take before it fails: a
+    # landing that cannot finish (a tolerance it cannot meet, a duration
+    # far too long) ends with a status instead of running for ever.
+    max_steps: int = Field(1_000_000, ge=1)
 
     @model_validator(mode="after")
     def _steps(self):
@@ -112,6 +133,21 @@ class Solver(_Table):
             raise ValueError(
                 f"min_step: {self.min_step} is larger than max_step ({self.max_step}); "
                 "make min_step <= max_step"
+            )
+        if self.method == "fixed":
+            if self.step > self.duration:
+                raise ValueError(
+                    f"step: the fixed step {self.step} s is longer than the duration "
+                    f"{self.duration} s; make step <= duration"
+                )
+            needed, what = math.ceil(self.duration / self.step), "fixed steps of step"
+        else:
+            needed, what = math.ceil(self.duration / self.max_step), "steps of at most max_step"
+        if needed > self.max_steps:
+            raise ValueError(
+                f"duration: {self.duration} s needs {needed:.3g} {what}, more than "
+                f"max_steps ({self.max_steps}); shorten the duration, lengthen the step "
+                "or raise max_steps"
             )
         return self
 
@@ -149,6 +185,48 @@ class Landing(_Table):
         return check_axis_value(info.field_name, value)
 
 
+@dataclass(frozen=True)
+class AxisRange:
+    """``{start, stop, num}`` of [sweep]: ``num`` values, both ends included.
+
+    Kept as its three numbers and computed where the grid needs them, so
+    that an axis of a million values costs no memory until its points run.
+    """
+
+    start: float
+    stop: float
+    num: int
+
+    def __len__(self):
+        return self.num
+
+    def at(self, index):
+        """The values at integer positions ``index`` (a numpy array), float64."""
+        if self.num == 1:
+            return np.full(len(index), self.start)
+        # Like numpy.linspace, computed point by point: the same IEEE operations
+        # as start + (stop - start) * i / (num - 1) in Python, so the values do not
+        # depend on how many of them are asked for at once.
+        return self.start + (self.stop - self.start) * index.astype(np.float64) / (self.num - 1)
+
+    def __iter__(self):
+        return iter(self.at(np.arange(self.num)).tolist())
+
+    def as_data(self):
+        """Its values as a list, as a list axis gives them (the same grid, the
+        same config hash), unless there are too many to write out."""
+        if self.num <= LISTED_VALUES:
+            return list(self)
+        return {"start": self.start, "stop": self.stop, "num": self.num}
+
+
+def axis_at(values, index):
+    """Values of an axis (a tuple or an :class:`AxisRange`) at positions ``index``."""
+    if isinstance(values, AxisRange):
+        return values.at(index)
+    return np.asarray(values, dtype=np.float64)[index]
+
+
 def _axis_values(axis, value):
     """Expand an axis of [sweep]: a number, a list, or {start, stop, num}."""
     if isinstance(value, dict):
@@ -163,15 +241,28 @@ def _axis_values(axis, value):
             raise ValueError(f"num must be a whole number >= 1, got {num!r}")
         start = check_axis_value(axis, value["start"])
         stop = check_axis_value(axis, value["stop"])
-        if num == 1:
-            return (start,)
-        # Both ends included, like numpy.linspace, computed point by point so
-        # that the grid does not depend on how it is generated.
-        return tuple(start + (stop - start) * i / (num - 1) for i in range(num))
+        if num == 1 and start != stop:
+            raise ValueError(
+                f"num = 1 gives one value but start ({start:g}) and stop ({stop:g}) differ; "
+                "give num >= 2, or a single number"
+            )
+        if num > 1 and abs(stop - start) / (num - 1) <= 4 * np.spacing(max(abs(start), abs(stop))):
+            raise ValueError(
+                f"{num} values from {start:g} to {stop:g} are not distinct numbers; "
+                "widen the range or lower num"
+            )
+        return AxisRange(start, stop, num)
     if isinstance(value, list):
         if not value:
             raise ValueError("an empty list gives a grid of zero points: give at least one value")
-        return tuple(check_axis_value(axis, v) for v in value)
+        values = tuple(check_axis_value(axis, v) for v in value)
+        repeated = sorted({v for v in values if values.count(v) > 1})
+        if repeated:
+            raise ValueError(
+                f"{', '.join(f'{v:g}' for v in repeated)} given more than once; "
+                "each value once (a repeated value would repeat rows)"
+            )
+        return values
     return (check_axis_value(axis, value),)
 
 
@@ -189,6 +280,15 @@ class Sweep(_Table):
 class Output(_Table):
     path: str = "results/sweep.parquet"
 
+    @field_validator("path")
+    @classmethod
+    def _parquet(cls, value):
+        if not value.lower().endswith(".parquet"):
+            raise ValueError(
+                f"a sweep writes Parquet: give a path ending in .parquet, got {value!r}"
+            )
+        return value
+
 
 class Config(_Table):
     aircraft: Aircraft = Aircraft()
@@ -201,31 +301,62 @@ class Config(_Table):
     landing: Landing = Landing()
     sweep: Sweep | None = None
     output: Output = Output()
+    _text: str | None = PrivateAttr(None)  # the TOML it was read from, if any
+    _source: str | None = PrivateAttr(None)  # the file it was read from, if any
 
     @model_validator(mode="after")
     def _physically_possible(self):
+        if self.tire.radius <= self.rim.radius:
+            raise ValueError(
+                f"tire.radius: the tire ({self.tire.radius} m) must be larger than its rim "
+                f"(rim.radius = {self.rim.radius} m)"
+            )
         load = gear.static_tire_load(
             self.aircraft.mass, self.aircraft.gravity, self.aircraft.main_gear_wheels
         )
         radius = tire.rolling_radius(load, self.tire.radius, self.tire.vertical_stiffness)
         if radius <= 0:
             raise ValueError(
-                f"tire.vertical_stiffness: the static load of {load:.0f} N flattens the tire "
-                f"to a rolling radius of {radius:.3f} m; raise the stiffness or the radius"
+                f"tire.vertical_stiffness: the static load m g / n = {load:.4g} N "
+                "(aircraft.mass, gravity, main_gear_wheels) flattens the tire to a rolling "
+                f"radius of {radius:.3g} m; raise tire.vertical_stiffness or tire.radius, or "
+                "check the aircraft"
             )
         if self.wheel.inertia is None and self.tire.mass + self.rim.mass <= 0:
             raise ValueError("wheel.inertia: tire and rim have no mass; give [wheel] inertia")
+        points = math.prod(len(self.axis(name)) for name in AXES)
+        if points > MAX_POINTS:
+            raise ValueError(
+                f"sweep: the grid has {points:.3g} points, more than can be indexed "
+                f"({MAX_POINTS:.3g}); make its axes shorter"
+            )
         return self
 
+    @property
+    def text(self):
+        """The TOML text this config was read from (None if built in code)."""
+        return self._text
+
+    @property
+    def source(self):
+        """Where it was read from: a file name, or None."""
+        return self._source
+
     def axis(self, name):
-        """The values of grid axis ``name``: from [sweep], else the [landing] point."""
+        """The values of grid axis ``name``: from [sweep], else the [landing] point.
+
+        A tuple of numbers, or an :class:`AxisRange`.
+        """
         values = getattr(self.sweep, name) if self.sweep is not None else None
         return values if values is not None else (getattr(self.landing, name),)
 
     def resolved(self):
         """Every parameter with its defaults filled in, as plain data."""
         data = self.model_dump(mode="json")
-        data["sweep"] = {axis: list(self.axis(axis)) for axis in AXES}
+        data["sweep"] = {
+            axis: values.as_data() if isinstance(values, AxisRange) else list(values)
+            for axis, values in ((name, self.axis(name)) for name in AXES)
+        }
         return data
 
     def digest(self):
@@ -252,22 +383,44 @@ def _find_line(text, table, key):
     return None
 
 
+def _unknown_key(table, key):
+    """What to say of an unknown key: the nearest valid one, and where they are listed."""
+    if key is None:
+        where, name, valid = "a table", table, list(Config.model_fields)
+    else:
+        model = Config.model_fields[table].annotation
+        model = next(
+            (t for t in getattr(model, "__args__", (model,)) if isinstance(t, type)), model
+        )
+        where, name, valid = f"[{table}]", key, list(model.model_fields)
+    near = difflib.get_close_matches(name, valid, n=1, cutoff=0.6)
+    hint = f"did you mean {near[0]!r}? " if near else ""
+    return (
+        f"unknown key in {where if key else 'the top level'}; {hint}"
+        f"valid: {', '.join(valid)} (see {DOCS})"
+    )
+
+
 def _describe(error, text, source):
     loc = [str(part) for part in error["loc"]]
     table, key = (loc[0], loc[1] if len(loc) > 1 else None) if loc else (None, None)
     message = error["msg"].removeprefix("Value error, ")
     if error["type"] == "extra_forbidden":
-        where = f"[{table}]" if key else "the top level"
-        message = f"unknown key in {where}; check its spelling against INTERFACE.md"
+        message = _unknown_key(table, key)
         if not key:
             key, table = table, None
+    elif error["type"] == "finite_number":
+        message = f"must be a finite number, got {error.get('input')!r}"
     elif error["type"] != "value_error" and not isinstance(error.get("input"), dict):
         message += f" (got {error.get('input')!r})"
-    named = re.match(r"([a-z_]+)(?:\.([a-z_]+))?: (.*)", message)
+    named = re.match(r"([a-z_]+)(?:\.([a-z_]+))?: (.*)", message, re.DOTALL)
     if key is None and named:
         # A check across keys names its key in its message ("tire.radius: ...").
         first, second, message = named.groups()
-        table, key = (first, second) if second else (table, first)
+        if second:
+            table, key = first, second
+        else:  # a key of the table in error, or (at the top level) a table
+            table, key = (table, first) if table else (first, None)
     name = ".".join(part for part in (table, key) if part)
     line = _find_line(text, table, key) if table else None
     if line is None and table and key:
@@ -277,21 +430,33 @@ def _describe(error, text, source):
 
 def parse_config(text, source="<config>"):
     """Validate TOML text into a :class:`Config`; raise :class:`ConfigError`."""
+    text = text.removeprefix("\ufeff")  # a byte-order mark, as some editors write
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(source, None, f"not valid TOML: {exc}") from None
     try:
-        return Config.model_validate(data)
+        config = Config.model_validate(data)
     except ValidationError as exc:
         raise _describe(exc.errors()[0], text, source) from None
+    config._text, config._source = text, str(source)
+    return config
 
 
 def load_config(path):
-    """Read and validate a TOML config file; raise :class:`ConfigError`."""
+    """Read and validate a TOML config file into a :class:`Config`.
+
+    Raises :class:`ConfigError`. The file's text is kept (``config.text``):
+    a sweep writes it into its output's metadata.
+    """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(path, None, f"cannot read the config: {exc}") from None
-    return parse_config(text, str(path)), text
+    return parse_config(text, str(path))
+
+
+def as_config(config_or_path):
+    """A :class:`Config` as given, or loaded from the path given."""
+    return config_or_path if isinstance(config_or_path, Config) else load_config(config_or_path)

@@ -1,21 +1,23 @@
 """Solving landings: the one entry point above the compiled kernels.
 
 ``solve_points`` integrates any set of grid points in compiled code and returns
-the sweep columns of INTERFACE.md; ``run_landing`` is one point, with its time
+the sweep columns (docs/output.md); ``run_landing`` is one point, with its time
 history on request. Failures are data: a point that cannot be integrated gets
-a ``status`` message in its row, and nothing raises.
+a ``status`` message in its row, and nothing raises. The one exception is an
+interrupt (:mod:`.cancel`): results cut short are never returned.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
+from .cancel import AbortFlag, call_interruptibly
 from .core.types import DEFAULT_WIDTH, HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
-from .parameters import derived_values, landing_model, solver_settings
+from .parameters import bottoming_load, derived_values, landing_model, solver_settings
 from .physics.tire import initial_wheel_speed
 from .physics.wear import wear_volume
 
-#: Sweep output columns and their units, in file order (INTERFACE.md).
+#: Sweep output columns and their units, in file order (docs/output.md).
 COLUMN_UNITS = {
     "slip_ratio": "-",
     "touchdown_speed": "m/s",
@@ -29,7 +31,28 @@ COLUMN_UNITS = {
     "steps": "-",
     "rejected_steps": "-",
     "status": "-",
+    "tire_bottomed": "-",
 }
+
+#: What each sweep column means; the Parquet file carries it in the field's metadata.
+COLUMN_DESCRIPTIONS = {
+    "slip_ratio": "initial slip ratio s0 = 1 - r_e omega(0) / v",
+    "touchdown_speed": "horizontal speed v at touchdown",
+    "sink_rate": "vertical speed at touchdown, the strut's initial compression rate",
+    "initial_wheel_speed": "wheel speed omega(0) = (1 - s0) v / r_e,static",
+    "wear": "normalized Archard wear V_N: the integral of F_R |lambda| over the run",
+    "wear_volume": "Archard wear volume K V_N v / H",
+    "spinup_time": "first time |lambda| <= 0.01; NaN with status ok when the wheel has "
+    "not spun up within [solver] duration",
+    "peak_load": "largest vertical tire load F_R over the accepted steps",
+    "peak_friction": "largest |mu| over the accepted steps",
+    "steps": "accepted integration steps",
+    "rejected_steps": "rejected integration steps",
+    "status": '"ok", or why the point failed (its physical results are then NaN)',
+    "tire_bottomed": "the deflection F_R / k_t exceeded the tire's section (tire radius less "
+    "rim radius) at the peak load: past the model's validity; false for a failed point",
+}
+assert COLUMN_DESCRIPTIONS.keys() == COLUMN_UNITS.keys()
 
 HISTORY_UNITS = {
     "time": "s",
@@ -61,6 +84,7 @@ class Problem:
     solver: tuple  # core.types.SolverSettings
     wear_coefficient: float | None
     hardness: float | None
+    bottoming_load: float  # [N] the load that deflects the tire onto its rim
 
     @classmethod
     def from_config(cls, config):
@@ -69,13 +93,16 @@ class Problem:
             solver_settings(config),
             config.model.wear_coefficient,
             config.model.hardness,
+            bottoming_load(config),
         )
 
 
-def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
+def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None, abort=None):
     """Integrate the landings given by three equal-length arrays of axis values.
 
     width: lanes of the batched kernel (results do not depend on it).
+    abort: an :class:`~.cancel.AbortFlag` another thread may set to stop the
+    kernel; :class:`~.cancel.Interrupted` is raised then.
     Returns a dict of numpy arrays keyed by the sweep column names.
     """
     from .core.aot import batch_kernel
@@ -98,7 +125,10 @@ def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None):
         real,
         ints,
         DEFAULT_WIDTH if width is None else int(width),
+        (abort or AbortFlag()).array,
     )
+    if abort is not None:
+        abort.raise_if_set()
     return _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints)
 
 
@@ -131,6 +161,9 @@ def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints
         steps=ints[:, 0].copy(),
         rejected_steps=ints[:, 1].copy(),
         status=np.array([STATUS_MESSAGES[int(code)] for code in ints[:, 2]], dtype=object),
+        # Deflection F_R / k_t (eqs. 3-8) past the section R - rim radius, at
+        # the largest load; false where the point failed (no peak load).
+        tire_bottomed=real[:, 2] > problem.bottoming_load,
     )
     return columns
 
@@ -142,13 +175,29 @@ class LandingResult:
     derived: dict  # parameters.derived_values of the config
 
 
-def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, history=False):
+def landing_kernel_cached():
+    """Whether the one-landing kernel is in numba's cache (loading compiles nothing)."""
+    from .core._jit import is_cached
+    from .core.dopri import integrate_landing
+
+    return is_cached(integrate_landing)
+
+
+def run_landing(
+    config, slip_ratio=None, touchdown_speed=None, sink_rate=None, history=False, abort=None
+):
     """One landing: the config's [landing] point unless values are given.
 
+    config: a :class:`~spinup_cli.config.Config` or the path of a TOML file;
     slip_ratio s0 [-], touchdown_speed [m/s], sink_rate [m/s]; history: also
-    return the time history of the accepted steps.
+    return the time history of the accepted steps. Ctrl-C stops it at the
+    next step (KeyboardInterrupt), however long the landing.
     """
+    from .config import as_config
     from .core.dopri import integrate_landing  # compiled on first use
+
+    config = as_config(config)
+    abort = abort or AbortFlag()
 
     point = config.landing.model_copy(
         update={
@@ -163,9 +212,15 @@ def run_landing(config, slip_ratio=None, touchdown_speed=None, sink_rate=None, h
     omega0 = initial_wheel_speed(
         point.slip_ratio, point.touchdown_speed, problem.model.static_radius
     )
-    stats, counts, rows, wear = integrate_landing(
-        problem.model, problem.solver, point.touchdown_speed, point.sink_rate, omega0, history
+    arguments = (problem.model, problem.solver, point.touchdown_speed, point.sink_rate, omega0)
+    # Compiled (or loaded) here, where Ctrl-C reaches the compiler: a landing
+    # of no duration has the same types and takes no step.
+    nothing = problem.solver._replace(duration=0.0)
+    integrate_landing(problem.model, nothing, *arguments[2:], False, abort.array)
+    stats, counts, rows, wear = call_interruptibly(
+        integrate_landing, abort, *arguments, history, abort.array
     )
+    abort.raise_if_set()
     peak_load, peak_mu, spin = stats
     columns = _columns(
         problem,

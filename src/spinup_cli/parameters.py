@@ -49,6 +49,49 @@ def derived_values(config):
     }
 
 
+def bottoming_load(config):
+    """The load that deflects the tire by its whole section, ``k_t (R - r_rim)`` [N].
+
+    Past it the linear tire of eqs. 3-8 would press through its rim, which
+    the model does not know: the output marks such points ``tire_bottomed``.
+    """
+    return config.tire.vertical_stiffness * (config.tire.radius - config.rim.radius)
+
+
+def validity_warnings(config):
+    """Sentences on where the config takes the model past its validity.
+
+    The static load, and the touchdown load (eq. 2 at z = 0 with the grid's
+    largest sink rate, or the static load for vertical_load = "static"),
+    against :func:`bottoming_load`. Warnings, not errors: the paper's own
+    baseline touches down past it.
+    """
+    a, t, r = config.aircraft, config.tire, config.rim
+    limit = bottoming_load(config)
+    section = t.radius - r.radius
+    static = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
+    sink = max(config.axis("sink_rate"))
+    if config.model.vertical_load == "gear":
+        strut = gear.strut_force(0.0, sink, a.gear_stiffness, a.gear_damping)
+        touchdown = gear.tire_load(strut, a.main_gear_wheels)
+    else:
+        touchdown = static
+    said = []
+    for what, load in (
+        ("static load m g / n", static),
+        (f"touchdown load at a sink rate of {sink:g} m/s", touchdown),
+    ):
+        if load > limit:
+            said.append(
+                f"the {what} ({load:.4g} N) deflects the tire by "
+                f"{load / t.vertical_stiffness:.3g} m, "
+                f"more than its section of {section:.3g} m (tire.radius {t.radius:g} m less "
+                f"rim.radius {r.radius:g} m): the tire would bottom on the rim, which the model "
+                "does not know; such points are marked tire_bottomed"
+            )
+    return said
+
+
 DERIVED_UNITS = {
     "static_load": "N",
     "static_rolling_radius": "m",
@@ -98,4 +141,5 @@ def solver_settings(config):
         min_step=float(s.min_step),
         max_step=float(s.max_step),
         step=float(s.step),
+        max_steps=int(s.max_steps),
     )

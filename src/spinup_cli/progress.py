@@ -1,8 +1,11 @@
 """Progress meters, injected into a sweep (diffrax's pattern).
 
-A meter has ``update(points)`` and ``close()``. On a terminal it is a tqdm bar
-(points done, rate, time left); elsewhere a plain line on stderr now and then;
-with ``--quiet``, nothing. stdout is left for results.
+A meter has ``start(done)`` (computing begins, ``done`` points already there
+from a resumed sweep), ``update(points)`` and ``close()``. On a terminal it is
+a tqdm bar (points done, rate, time left); elsewhere a plain line on stderr now
+and then; with ``--quiet``, nothing. Its clock starts at ``start``, so time
+spent compiling the kernels, or points a resumed sweep found done, count in
+neither the rate nor the time left. stdout is left for results.
 """
 
 import sys
@@ -10,6 +13,9 @@ import time
 
 
 class Silent:
+    def start(self, done):
+        pass
+
     def update(self, points):
         pass
 
@@ -22,8 +28,12 @@ class PlainLines:
 
     def __init__(self, total, stream, interval=10.0):
         self.total, self.stream, self.interval = total, stream, interval
-        self.done = 0
-        self.start = self.last = time.monotonic()
+        self.done = self.initial = 0
+        self.start(0)
+
+    def start(self, done):
+        self.done = self.initial = done
+        self.begun = self.last = time.monotonic()
 
     def update(self, points):
         self.done += points
@@ -33,8 +43,8 @@ class PlainLines:
             self._line(now)
 
     def _line(self, now):
-        elapsed = max(now - self.start, 1e-9)
-        rate = self.done / elapsed
+        elapsed = max(now - self.begun, 1e-9)
+        rate = (self.done - self.initial) / elapsed
         left = (self.total - self.done) / rate if rate > 0 else float("nan")
         print(
             f"spinup: {self.done}/{self.total} points ({100 * self.done / self.total:.0f}%), "
@@ -49,6 +59,10 @@ class PlainLines:
 
 class Bar:
     def __init__(self, total, stream):
+        self.total, self.stream = total, stream
+        self._bar = None
+
+    def start(self, done):
         from tqdm import tqdm
 
         class Unmonitored(tqdm):
@@ -58,14 +72,22 @@ class Bar:
             monitor_interval = 0
 
         self._bar = Unmonitored(
-            total=total, unit="pt", file=stream, smoothing=0.1, dynamic_ncols=True
+            total=self.total,
+            initial=done,
+            unit="pt",
+            file=self.stream,
+            smoothing=0.1,
+            dynamic_ncols=True,
         )
 
     def update(self, points):
+        if self._bar is None:
+            self.start(0)
         self._bar.update(points)
 
     def close(self):
-        self._bar.close()
+        if self._bar is not None:
+            self._bar.close()
 
 
 def meter(total, quiet=False, stream=None):

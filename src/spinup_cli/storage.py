@@ -1,15 +1,25 @@
-"""Parquet output and the checkpoints beside it.
+"""Parquet output, the checkpoints beside it, and the lock that keeps it one sweep's.
 
 A sweep's file appears only when complete. While it runs, everything of it is
 in ``<name>.partial/``: each completed chunk as a checkpoint (written to a
-temporary name and renamed, so a kill leaves only whole files), and the output
-itself, growing a row group per chunk in grid order as the chunks finish. The
-finished file is renamed into place and the folder removed.
+temporary name and renamed, so a kill leaves only whole files; its name
+carries a SHA-256 of its bytes, so a damaged one is found and recomputed),
+and the output itself, growing a row group per chunk in grid order as the
+chunks finish. The finished file is checked (rows, row groups, config hash),
+renamed into place and the folder removed. ``<name>.lock`` is held, as a
+kernel file lock, for the whole sweep: a second sweep on the same output is
+refused, and a killed one leaves no stale lock (the kernel drops it).
 """
 
+import errno
+import fcntl
+import hashlib
+import io
 import json
 import os
-import shutil
+import re
+import sys
+import time
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -19,12 +29,48 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from . import __version__
-from .landing import COLUMN_UNITS
+from .landing import COLUMN_DESCRIPTIONS, COLUMN_UNITS
 
 META_PREFIX = "spinup."
 INT_COLUMNS = {"steps", "rejected_steps"}
 STRING_COLUMNS = {"status"}
+BOOL_COLUMNS = {"tire_bottomed"}
 NUMPY_TYPES = {pa.float64(): np.float64, pa.int64(): np.int64}
+SIDE_SUFFIXES = (".partial", ".lock")  # names made beside an output
+DISK_FULL = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG}
+
+
+class OutputInUse(Exception):
+    """Another sweep holds the output's lock."""
+
+
+def output_problem(path):
+    """Why ``path`` cannot be a sweep's output, in words; None if it can.
+
+    A name, not the file system's state: the suffix, and a name short
+    enough for the names made beside it.
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".parquet":
+        return f"a sweep writes Parquet: give a file name ending in .parquet, not {path.name!r}"
+    longest = max(map(len, SIDE_SUFFIXES))
+    try:
+        limit = os.pathconf(path.parent if path.parent.is_dir() else ".", "PC_NAME_MAX")
+    except (OSError, ValueError):
+        limit = 255
+    if len(os.fsencode(path.name)) + longest > limit:
+        return (
+            f"the file name is {len(os.fsencode(path.name))} bytes long; with {longest} more "
+            f"for the checkpoint folder beside it, at most {limit - longest} fit here"
+        )
+    return None
+
+
+def is_disk_full(exc):
+    """Whether an OSError (pyarrow's included, which may lack errno) is a full disk."""
+    return getattr(exc, "errno", None) in DISK_FULL or any(
+        os.strerror(code) in str(exc) for code in DISK_FULL
+    )
 
 
 @contextmanager
@@ -50,25 +96,50 @@ def count_failures(table):
     return sum(c["counts"] for c in counts if c["values"] != "ok")
 
 
+def _column_type(name):
+    if name in STRING_COLUMNS:
+        return pa.string()
+    if name in BOOL_COLUMNS:
+        return pa.bool_()
+    return pa.int64() if name in INT_COLUMNS else pa.float64()
+
+
+def count_bottomed(table):
+    """Rows of a sweep table whose tire bottomed on its rim."""
+    if "tire_bottomed" not in table.column_names:
+        return 0
+    return int(pc.sum(table.column("tire_bottomed")).as_py() or 0)
+
+
 def schema(columns):
-    """Arrow schema of the sweep columns, each field carrying its unit."""
-    fields = []
-    for name in columns:
-        kind = (
-            pa.string()
-            if name in STRING_COLUMNS
-            else (pa.int64() if name in INT_COLUMNS else pa.float64())
-        )
-        fields.append(pa.field(name, kind, metadata={"unit": COLUMN_UNITS[name]}))
-    return pa.schema(fields)
+    """Arrow schema of the sweep columns, each field carrying its unit and description."""
+    return pa.schema(
+        [
+            pa.field(
+                n,
+                _column_type(n),
+                metadata={"unit": COLUMN_UNITS[n], "description": COLUMN_DESCRIPTIONS[n]},
+            )
+            for n in columns
+        ]
+    )
 
 
-def file_metadata(config, config_text):
-    """Key-value metadata of a sweep file: config, resolved parameters, hash, version."""
+def row_bytes(columns):
+    """Uncompressed bytes per row of these columns: a bound for the file's size."""
+    return sum(1 if n in BOOL_COLUMNS else 8 + (4 if n in STRING_COLUMNS else 0) for n in columns)
+
+
+def file_metadata(config, config_text=None):
+    """Key-value metadata of a sweep file: config, resolved parameters, hash, version.
+
+    config_text: the TOML it came from (default ``config.text``; empty if it
+    was built in code, the resolved parameters say all).
+    """
     from .parameters import DERIVED_UNITS, derived_values
 
     values = {
-        "config": config_text,
+        "config": (config.text if config_text is None else config_text) or "",
         "resolved": json.dumps(config.resolved(), sort_keys=True),
         "derived": json.dumps(derived_values(config), sort_keys=True),
         "derived_units": json.dumps(DERIVED_UNITS),
@@ -106,14 +177,28 @@ def _arrow_array(values, kind):
         offsets = np.zeros(len(encoded) + 1, dtype=np.int32)
         np.cumsum([len(e) for e in encoded], out=offsets[1:])
         buffers = [None, pa.py_buffer(offsets), pa.py_buffer(b"".join(encoded))]
+    elif kind == pa.bool_():
+        bits = np.packbits(np.asarray(values, dtype=bool), bitorder="little")
+        buffers = [None, pa.py_buffer(bits)]
     else:
         numbers = np.ascontiguousarray(values, dtype=NUMPY_TYPES[kind])
         buffers = [None, pa.py_buffer(numbers)]
     return pa.Array.from_buffers(kind, len(values), buffers)
 
 
+class DamagedCheckpoint(Exception):
+    """A checkpoint whose bytes are not those written."""
+
+
 class Checkpoints:
-    """The folder of completed chunks beside an output file."""
+    """The folder of completed chunks beside an output file.
+
+    Each chunk is ``chunk-<index>-<sha256 of its bytes, 16 digits>.parquet``:
+    a chunk whose bytes were damaged (overwritten, truncated, emptied) no
+    longer matches its name, and is recomputed instead of used.
+    """
+
+    NAME = re.compile(r"chunk-(\d{8,})-([0-9a-f]{16})\.parquet")
 
     def __init__(self, output):
         self.output = Path(output)
@@ -136,22 +221,153 @@ class Checkpoints:
         """Where the output grows until it is complete."""
         return self.folder / "output.parquet.tmp"
 
-    def chunk_path(self, chunk):
-        return self.folder / f"chunk-{chunk:08d}.parquet"
+    def _files(self):
+        """chunk -> its checkpoint file, for every file named as one."""
+        found = {}
+        for path in self.folder.glob("chunk-*.parquet"):
+            match = self.NAME.fullmatch(path.name)
+            if match:
+                found[int(match.group(1))] = path
+        return found
 
     def done(self):
-        """Indices of the chunks already on disk."""
-        return {int(p.stem.split("-")[1]) for p in self.folder.glob("chunk-*.parquet")}
+        """Indices of the chunks on disk (not verified: :meth:`verify`)."""
+        return set(self._files())
+
+    def verify(self, chunk_rows):
+        """Check every checkpoint's bytes and row count; remove the damaged.
+
+        chunk_rows: a function, chunk -> the rows it must hold. Returns
+        ``(good chunks, [(chunk, reason), ...])``.
+        """
+        good, damaged = set(), []
+        for chunk, path in sorted(self._files().items()):
+            try:
+                table = self._read(path)
+                if table.num_rows != chunk_rows(chunk):
+                    raise DamagedCheckpoint(f"{table.num_rows} rows, not {chunk_rows(chunk)}")
+                good.add(chunk)
+            except (DamagedCheckpoint, OSError, pa.ArrowException) as exc:
+                damaged.append((chunk, f"{path.name}: {exc}"))
+                path.unlink(missing_ok=True)
+        return good, damaged
 
     def write_chunk(self, chunk, table):
-        with atomic_path(self.chunk_path(chunk)) as tmp:
-            pq.write_table(table, tmp)
+        buffer = io.BytesIO()
+        pq.write_table(table, buffer)
+        data = buffer.getvalue()
+        digest = hashlib.sha256(data).hexdigest()[:16]
+        with atomic_path(self.folder / f"chunk-{chunk:08d}-{digest}.parquet") as tmp:
+            tmp.write_bytes(data)
 
     def read_chunk(self, chunk, table_schema):
-        return pq.read_table(self.chunk_path(chunk), schema=table_schema)
+        return self._read(self._files()[chunk], table_schema)
+
+    @staticmethod
+    def _read(path, table_schema=None):
+        data = path.read_bytes()
+        expected = Checkpoints.NAME.fullmatch(path.name).group(2)
+        if hashlib.sha256(data).hexdigest()[:16] != expected:
+            raise DamagedCheckpoint(
+                f"its bytes ({len(data)}) are not those written (SHA-256 differs)"
+            )
+        return pq.read_table(pa.BufferReader(data), schema=table_schema)
 
     def remove(self):
-        shutil.rmtree(self.folder, ignore_errors=True)
+        """Remove the folder: the files a sweep makes there, then the folder.
+
+        Anything else someone put there is left, with the folder.
+        """
+        if not self.folder.is_dir():
+            return
+        for path in self.folder.iterdir():
+            if path.name == "manifest.json" or path.suffix in (".parquet", ".tmp"):
+                path.unlink(missing_ok=True)
+        try:
+            self.folder.rmdir()
+        except OSError:
+            pass
+
+
+def check_complete(path, rows, row_groups, config_hash):
+    """Raise RuntimeError unless the Parquet file at ``path`` is the whole sweep.
+
+    Read from its footer: the rows and row groups it must have, and the
+    config hash in its metadata. Run before a file is renamed into place.
+    """
+    meta = pq.ParquetFile(path).metadata
+    found = (meta.num_rows, meta.num_row_groups)
+    held = (meta.metadata or {}).get((META_PREFIX + "config_hash").encode(), b"").decode()
+    if found != (rows, row_groups) or held != config_hash:
+        raise RuntimeError(
+            f"the assembled file {path} holds {found[0]} rows in {found[1]} row groups of "
+            f"config {held[:12]}, not {rows} in {row_groups} of {config_hash[:12]}"
+        )
+
+
+class SweepLock:
+    """``<output>.lock``, held with ``flock`` by one sweep at a time.
+
+    The file holds who holds it (process id, command, start), for the
+    message another sweep gets. It is removed on release; a sweep that
+    opened the old file meanwhile finds it is no longer the one at that
+    name, and opens it again.
+    """
+
+    def __init__(self, output):
+        self.path = Path(output).with_name(Path(output).name + ".lock")
+        self.fd = None
+
+    def acquire(self):
+        """Take the lock or raise :class:`OutputInUse`; OSError where it cannot be made."""
+        while True:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                holder = self._holder(fd)
+                os.close(fd)
+                raise OutputInUse(holder) from None
+            try:
+                same = os.stat(self.path).st_ino == os.fstat(fd).st_ino
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)  # released and removed while this waited: open the new one
+        os.ftruncate(fd, 0)
+        command = " ".join(Path(sys.argv[0]).name if i == 0 else a for i, a in enumerate(sys.argv))
+        started = time.strftime("%Y-%m-%d %H:%M:%S")
+        holder = {"pid": os.getpid(), "command": command, "started": started}
+        os.write(fd, json.dumps(holder).encode())
+        self.fd = fd
+        return self
+
+    @staticmethod
+    def _holder(fd):
+        try:
+            held = json.loads(os.pread(fd, 4096, 0) or b"{}")
+        except (OSError, ValueError):
+            held = {}
+        if not held:
+            return "another sweep"
+        return (
+            f"the sweep of process {held.get('pid', '?')} ({held.get('command') or 'spinup'}), "
+            f"started {held.get('started', '?')}"
+        )
+
+    def release(self):
+        if self.fd is None:
+            return
+        self.path.unlink(missing_ok=True)
+        os.close(self.fd)
+        self.fd = None
+
+    def __enter__(self):
+        return self.acquire()
+
+    def __exit__(self, *exc):
+        self.release()
 
 
 class GridOrderWriter:
@@ -172,6 +388,7 @@ class GridOrderWriter:
         self.held = 0  # tables waiting in memory
         self.next = 0
         self.failures = 0
+        self.bottomed = 0
         self._write_ready()  # a resumed sweep's leading chunks
 
     def add(self, chunk, table):
@@ -196,6 +413,7 @@ class GridOrderWriter:
             else:
                 self.held -= 1
             self.failures += count_failures(table)
+            self.bottomed += count_bottomed(table)
             self.writer.write_table(
                 table.replace_schema_metadata(self.writer.schema.metadata),
                 row_group_size=max(table.num_rows, 1),

@@ -11,12 +11,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_batch import SOLVERS
+from test_batch import ALL_STATUSES, NO_ABORT, SOLVERS
 
 from spinup_cli.config import parse_config
 from spinup_cli.core import aot
 from spinup_cli.core.batch import integrate_points
-from spinup_cli.core.types import STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
 from spinup_cli.parameters import landing_model, solver_settings
 
 
@@ -51,7 +50,8 @@ def landings(n, seed):
 def solve(kernel, p, solver, speeds, sinks, omega0s, width):
     n = speeds.shape[0]
     real, ints = np.empty((n, 4)), np.empty((n, 3), dtype=np.int64)
-    kernel(p, (solver,), np.zeros(n, dtype=np.int64), speeds, sinks, omega0s, real, ints, width)
+    which = np.zeros(n, dtype=np.int64)
+    kernel(p, (solver,), which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return real, ints
 
 
@@ -67,7 +67,7 @@ def test_prebuilt_kernel_computes_numba_kernels_bits(prebuilt, width):
         assert np.array_equal(ints, ref_ints), text
         statuses.update(ints[:, 2].tolist())
         steps.update(ints[:, 0].tolist())
-    assert statuses == {STATUS_OK, STATUS_MIN_STEP, STATUS_NONFINITE}
+    assert statuses == ALL_STATUSES
     assert len(steps) > 10
 
 

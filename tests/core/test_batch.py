@@ -12,7 +12,13 @@ import pytest
 from spinup_cli.config import parse_config
 from spinup_cli.core.batch import integrate_points
 from spinup_cli.core.dopri import integrate_landing
-from spinup_cli.core.types import STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
+from spinup_cli.core.types import (
+    STATUS_FIXED_STEP_ERROR,
+    STATUS_MAX_STEPS,
+    STATUS_MIN_STEP,
+    STATUS_NONFINITE,
+    STATUS_OK,
+)
 from spinup_cli.grid import Grid
 from spinup_cli.landing import Problem, solve_points
 from spinup_cli.parameters import landing_model, solver_settings
@@ -23,12 +29,23 @@ SOLVERS = [
     "[solver]\nrtol = 1e-9\natol = 1e-9\nmax_step = 1e-2\n",
     "[solver]\nrtol = 1e-5\natol = 1e-5\nmax_step = 0.5\nduration = 0.3\n",  # finishes early
     "[solver]\nrtol = 1e-14\natol = 1e-14\nmin_step = 1e-3\n",  # fails at once
-    '[solver]\nmethod = "fixed"\nstep = 0.05\n',  # runs away: non-finite
+    # runs away to non-finite numbers, the tolerances too loose to stop it
+    '[solver]\nmethod = "fixed"\nstep = 0.05\nrtol = 1e300\natol = 1e300\n',
+    '[solver]\nmethod = "fixed"\nstep = 0.05\n',  # the error estimate stops it first
+    "[solver]\nrtol = 1e-9\natol = 1e-9\nmax_step = 1e-2\nmax_steps = 300\n",  # out of steps
 ]
+NO_ABORT = np.zeros(1, dtype=np.int64)
+ALL_STATUSES = {
+    STATUS_OK,
+    STATUS_MIN_STEP,
+    STATUS_NONFINITE,
+    STATUS_FIXED_STEP_ERROR,
+    STATUS_MAX_STEPS,
+}
 
 
 def single(p, s, speed, sink, omega0):
-    stats, counts, _, wear = integrate_landing(p, s, speed, sink, omega0, False)
+    stats, counts, _, wear = integrate_landing(p, s, speed, sink, omega0, False, NO_ABORT)
     return np.array([wear, stats[2], stats[0], stats[1]]), counts
 
 
@@ -46,7 +63,7 @@ def mixed_batch(n, seed, width):
     omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
     real = np.empty((n, 4))
     ints = np.empty((n, 3), dtype=np.int64)
-    integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width)
+    integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return p, solvers, which, speeds, sinks, omega0s, real, ints
 
 
@@ -62,8 +79,8 @@ def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
         assert np.array_equal(ints[k], ref_counts), k
         statuses.add(int(ints[k, 2]))
         steps.add(int(ints[k, 0]))
-    # The grid did mix what it should: successes, both failures, varied step counts.
-    assert statuses == {STATUS_OK, STATUS_MIN_STEP, STATUS_NONFINITE}
+    # The grid did mix what it should: successes, every failure, varied step counts.
+    assert statuses == ALL_STATUSES
     assert len(steps) > 10
 
 

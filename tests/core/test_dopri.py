@@ -6,12 +6,17 @@ slips, so the strut is the only moving part.
 """
 
 import math
+import threading
+import time
 
 import numpy as np
 import pytest
 
 from spinup_cli.config import parse_config
-from spinup_cli.landing import run_landing
+from spinup_cli.core.dopri import integrate_landing
+from spinup_cli.landing import Problem, run_landing
+
+from oracle import landing as oracle_landing
 
 M, K, C, G = 295743.0, 5.0e6, 5.473e6, 9.81
 STILL_WHEEL = '[model]\nvertical_load = "static"\nrolling_radius = "static"\n'
@@ -74,11 +79,58 @@ def test_failure_is_data_not_an_exception():
 
 
 def test_non_finite_state_is_reported():
-    # An explicit step far beyond the stability limit, μ left unbounded.
+    # An explicit step far beyond the stability limit, μ left unbounded, and
+    # tolerances so loose that the error estimate lets it run away.
     config = parse_config(
         '[model]\nfriction_limit = "none"\n[solver]\nmethod = "fixed"\nstep = 0.05\n'
+        "rtol = 1e300\natol = 1e300\n"
     )
     s = run_landing(config).summary
     assert "non-finite" in s["status"]
     # A failed point carries no physical results that could be averaged by mistake.
     assert all(math.isnan(s[k]) for k in ("wear", "spinup_time", "peak_load", "peak_friction"))
+
+
+@pytest.mark.parametrize("step", [0.1, 1.0, 0.05])
+def test_a_fixed_step_beyond_the_tolerances_fails(step):
+    # Unchecked, these steps gave wear of 1e8 to 1e39 N s marked "ok".
+    config = parse_config(f'[solver]\nmethod = "fixed"\nstep = {step}\n')
+    s = run_landing(config).summary
+    assert s["status"].startswith("a fixed step's error estimate exceeded the tolerances")
+    assert math.isnan(s["wear"]) and math.isnan(s["peak_load"])
+
+
+def test_a_fixed_step_within_the_tolerances_agrees_with_the_oracle():
+    # The check must not refuse a step that is fine: 1e-5 s is well inside
+    # rtol = atol = 1e-3, and its wear is the independent solution's.
+    config = parse_config('[solver]\nmethod = "fixed"\nstep = 1e-5\n')
+    s = run_landing(config).summary
+    assert s["status"] == "ok"
+    assert s["steps"] == 200_000
+    reference = oracle_landing(1.0, 75.6, 2.0, rtol=1e-10, atol=1e-10)["wear"]
+    assert s["wear"] == pytest.approx(reference, rel=1e-3)
+
+
+def test_the_step_budget_ends_a_landing_with_a_status():
+    config = parse_config("[solver]\nrtol = 1e-10\natol = 1e-10\nmax_step = 0.1\nmax_steps = 100\n")
+    s = run_landing(config).summary
+    assert s["status"].startswith("max_steps steps were taken before the end of the run")
+    assert s["steps"] + s["rejected_steps"] == 100
+    assert math.isnan(s["wear"])
+
+
+def test_the_abort_flag_stops_a_long_landing_at_once():
+    """Set from another thread, the flag stops the kernel at its next step."""
+    config = parse_config("[solver]\nduration = 2000.0\nmax_steps = 100000000\n")
+    problem = Problem.from_config(config)
+    flag = np.zeros(1, dtype=np.int64)
+    omega0 = 0.0
+    args = (problem.model, problem.solver, 75.6, 2.0, omega0, False)
+    integrate_landing(problem.model, problem.solver._replace(duration=0.0), *args[2:], flag)
+    timer = threading.Timer(0.5, flag.__setitem__, (0, 1))
+    begun = time.perf_counter()
+    timer.start()
+    stats, counts, _, _ = integrate_landing(*args, flag)  # 2 000 000 steps: seconds
+    took = time.perf_counter() - begun
+    assert 0.5 <= took < 1.0, took
+    assert 0 < counts[0] < 2_000_000

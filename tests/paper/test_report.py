@@ -6,17 +6,17 @@ import numpy as np
 
 from spinup_cli.config import load_config
 from spinup_cli.landing import run_landing
+from spinup_cli.orchestration import sweep
 from spinup_cli.paper import figures
 from spinup_cli.paper.analysis import table3_config
 from spinup_cli.paper.reference import TABLE3_WEAR
 from spinup_cli.paper.report import build
-from spinup_cli.sweep import sweep
 
 
 def test_report_numbers_match_the_sweeps(tmp_path):
-    config, _ = load_config("configs/table3.toml")
+    config = load_config("configs/table3.toml")
     table3 = sweep(config, workers=1)
-    table4 = sweep(load_config("configs/table4.toml")[0], workers=1)
+    table4 = sweep(load_config("configs/table4.toml"), workers=1)
     static = run_landing(config, slip_ratio=1.0)
     prespun = run_landing(config, slip_ratio=0.0, history=True)
     text = build(table3, table4, static, prespun, 684125.0)
@@ -33,7 +33,7 @@ def test_report_numbers_match_the_sweeps(tmp_path):
 
 
 def test_figures_are_pngs(tmp_path):
-    config, _ = load_config("configs/baseline.toml")
+    config = load_config("configs/baseline.toml")
     histories = {
         name: run_landing(config, slip_ratio=s0, history=True).history
         for name, s0 in figures.CASES.items()

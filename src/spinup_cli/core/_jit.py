@@ -33,6 +33,21 @@ jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 inline = numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 
+def is_cached(dispatcher):
+    """Whether numba's cache holds ``dispatcher``: loading it compiles nothing.
+
+    numba writes its index once a compile has finished. False where numba's
+    internals are not what this expects, so that callers take the careful path.
+    """
+    import os
+
+    try:
+        index = dispatcher._cache._cache_file._index_path
+    except AttributeError:
+        return False
+    return os.path.exists(index)
+
+
 @intrinsic
 def _float_from_bits(typingctx, bits):
     """The float64 whose IEEE-754 bits are the int64 ``bits``."""

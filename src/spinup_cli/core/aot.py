@@ -105,15 +105,10 @@ def kernel_ready():
 
 
 def _jit_cached():
-    # numba writes its index once a compile has finished. False where numba's
-    # internals are not what this expects, so that callers take the careful path.
+    from ._jit import is_cached
     from .batch import integrate_points
 
-    try:
-        index = integrate_points._cache._cache_file._index_path
-    except AttributeError:
-        return False
-    return os.path.exists(index)
+    return is_cached(integrate_points)
 
 
 def _jitted():
@@ -176,20 +171,23 @@ def _build(path):
     from .batch import integrate_points
     from .types import LandingModel, SolverSettings
 
-    def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width):
+    def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort):
         # A call into the cached kernel, which keeps its own options
         # (error_model="numpy", see _jit.py); its code is linked in.
-        integrate_points(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width)
+        integrate_points(
+            p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort
+        )
 
     # Arguments of the types landing.solve_points passes, one solver setting.
     arguments = (
         LandingModel(*[0.0] * 17, 0, 0, 0),
-        (SolverSettings(0, *[0.0] * 6),),
+        (SolverSettings(0, *[0.0] * 6, 0),),
         np.zeros(1, dtype=np.int64),  # solver_of
         *[np.zeros(1)] * 3,  # speeds, sinks, omega0s
         np.zeros((1, 4)),
         np.zeros((1, 3), dtype=np.int64),
         64,  # width
+        np.zeros(1, dtype=np.int64),  # abort
     )
     signature = numba.void(*map(numba.typeof, arguments))
     cpu, features = host_target()

@@ -33,6 +33,7 @@ from .dopri import (
     begin,
     control,
     error_norms,
+    out_of_steps,
     raised_peaks,
     reaches_max_step,
     record_spinup,
@@ -40,7 +41,7 @@ from .dopri import (
     tally,
 )
 from .rhs import STATE_SIZE
-from .types import METHOD_FIXED
+from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
 
 @inline
@@ -59,13 +60,15 @@ def take_plain_steps(
     plain,
     lane_fixed,
     lane_max_step,
+    lane_max_steps,
     stats,
     counts,
 ):
     """Take, in one vectorised pass, every lane's step that needs no decision.
 
-    A plain step is accepted and is not the last, crosses no spin-up and
-    leaves the step size at max_step (fixed step: at h): what
+    A plain step is accepted and is not the last, crosses no spin-up, leaves
+    the step size at max_step (fixed step: at h, within the tolerances) and
+    leaves steps in the lane's budget: what
     :func:`~.dopri.control` and :func:`~.dopri.accept` would do, computed by
     the same expressions, as selects. At the paper's settings nearly every
     step is plain; ``plain[lane]`` tells the scalar pass to skip the lane.
@@ -78,12 +81,15 @@ def take_plain_steps(
         fixed = lane_fixed[lane]
         grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
         crossing = spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane])
+        spent = counts[STEPS, lane] + 1  # with this step
+        budget = ~out_of_steps(spent, counts[REJECTED, lane], lane_max_steps[lane])
         plain[lane] = (
             (point[lane] >= 0)
             & (~last[lane])
             & math.isfinite(check[lane])
             & (~crossing)
-            & (fixed | grows)
+            & ((fixed & (err[lane] <= 1.0)) | ((~fixed) & grows))
+            & budget
         )
         others += (point[lane] >= 0) & (~plain[lane])
     for i in range(STATE_SIZE):
@@ -109,7 +115,9 @@ def take_plain_steps(
 
 
 @jit
-def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width):
+def integrate_points(
+    p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort
+):
     """Integrate landings ``k = 0..n-1`` in batches of ``width`` lanes.
 
     solvers: a tuple of :class:`~.types.SolverSettings`; landing k uses
@@ -117,7 +125,9 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     different tolerances, can run side by side (a sweep passes one).
     speeds [m/s], sink_rates [m/s], omega0s [rad/s]: 1-D arrays of length n.
     Writes ``real_out[k] = (wear, spinup_time, peak_load, peak_friction)`` and
-    ``int_out[k] = (steps, rejected_steps, status)``.
+    ``int_out[k] = (steps, rejected_steps, status)``. abort: a one-element
+    int64 array; another thread sets it non-zero to stop at the next step,
+    the outputs then incomplete (the caller discards them).
     """
     n = speeds.shape[0]
     lanes = max(1, min(width, n))
@@ -135,6 +145,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     lane_rtol = np.ones(lanes)
     lane_duration = np.zeros(lanes)
     lane_max_step = np.ones(lanes)
+    lane_max_steps = np.ones(lanes, dtype=np.int64)
     lane_fixed = np.zeros(lanes, dtype=np.bool_)
     err = np.zeros(lanes)
     check = np.zeros(lanes)
@@ -148,6 +159,8 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
     queued = 0
     active = 0
     while True:
+        if abort[0] != 0:
+            break
         if active < lanes and queued < n:
             # Refill: every idle lane takes the next landing in line.
             for lane in range(lanes):
@@ -159,6 +172,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                     lane_rtol[lane] = s.rtol
                     lane_duration[lane] = s.duration
                     lane_max_step[lane] = s.max_step
+                    lane_max_steps[lane] = s.max_steps
                     lane_fixed[lane] = s.method == METHOD_FIXED
                     t[lane] = 0.0
                     retried[lane] = False
@@ -202,6 +216,7 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
             plain,
             lane_fixed,
             lane_max_step,
+            lane_max_steps,
             stats,
             counts,
         ):
@@ -226,6 +241,11 @@ def integrate_points(p, solvers, solver_of, speeds, sink_rates, omega0s, real_ou
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
                     finished = not t[lane] < s.duration
                 h[lane] = h_next
+                if not finished and out_of_steps(
+                    counts[STEPS, lane], counts[REJECTED, lane], s.max_steps
+                ):
+                    counts[STATUS, lane] = STATUS_MAX_STEPS
+                    finished = True
             if finished:
                 real_out[k, 0] = Y[4, lane]
                 real_out[k, 1] = stats[SPINUP_TIME, lane]

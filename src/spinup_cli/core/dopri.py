@@ -19,7 +19,15 @@ import numpy as np
 
 from ._jit import inline, jit
 from .rhs import RHS_INPUTS, STATE_SIZE, contact, rates
-from .types import HISTORY_COLUMNS, METHOD_FIXED, STATUS_MIN_STEP, STATUS_NONFINITE, STATUS_OK
+from .types import (
+    HISTORY_COLUMNS,
+    METHOD_FIXED,
+    STATUS_FIXED_STEP_ERROR,
+    STATUS_MAX_STEPS,
+    STATUS_MIN_STEP,
+    STATUS_NONFINITE,
+    STATUS_OK,
+)
 
 # Dormand & Prince (1980), the tableau of scipy's RK45 (its nodes c_s are not
 # needed: the landing's right-hand side does not depend on time). Row s of STAGES holds
@@ -274,9 +282,13 @@ def control(err, finite, h, retried, s):
     books both. Scalars only, so that numba adds no reference counting here.
     """
     if s.method == METHOD_FIXED:
-        if finite:
-            return ACCEPT, h, 0, STATUS_OK
-        return FAIL, h, 0, STATUS_NONFINITE
+        # The embedded estimate costs nothing more: a fixed step that cannot
+        # meet the tolerances gives numbers no one should trust, so it fails.
+        if not finite:
+            return FAIL, h, 0, STATUS_NONFINITE
+        if not err <= 1.0:
+            return FAIL, h, 0, STATUS_FIXED_STEP_ERROR
+        return ACCEPT, h, 0, STATUS_OK
     if not finite:
         err = np.inf
     if err <= 1.0:
@@ -298,6 +310,12 @@ def tally(counts, lane, rejected, status):
     counts[REJECTED, lane] += rejected
     if status != STATUS_OK:
         counts[STATUS, lane] = status
+
+
+@inline
+def out_of_steps(steps, rejected, max_steps):
+    """Whether a landing that has not ended has used its step budget (scalars)."""
+    return steps + rejected >= max_steps
 
 
 @inline
@@ -388,12 +406,14 @@ def record_row(history, row, t, Y, speed, p):
 
 
 @jit
-def integrate_landing(p, s, speed, sink_rate, omega0, record):
+def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     """Integrate one landing from touchdown to ``s.duration``.
 
     p: :class:`~.types.LandingModel`; s: :class:`~.types.SolverSettings`;
     speed v [m/s]; sink_rate ż(0) [m/s]; omega0 ω(0) [rad/s]; record: keep the
-    time history of the accepted steps.
+    time history of the accepted steps; abort: a one-element int64 array that
+    another thread sets non-zero to stop the integration at the next step
+    (the results are then incomplete, and the caller discards them).
 
     Returns ``(stats, counts, history, wear)``: stats = (peak_load [N],
     peak_friction [-], spinup_time [s]), counts = (steps, rejected_steps,
@@ -426,6 +446,8 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
         rows += 1
     retried = False
     while t < s.duration:
+        if abort[0] != 0:
+            break
         last = t + h[0] >= s.duration
         if last:
             h[0] = s.duration - t
@@ -447,4 +469,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record):
                 history = record_row(history, rows, t, Y, speed, p)
                 rows += 1
         h[0] = h_next
+        if t < s.duration and out_of_steps(counts[STEPS, 0], counts[REJECTED, 0], s.max_steps):
+            counts[STATUS, 0] = STATUS_MAX_STEPS
+            break
     return stats[:, 0].copy(), counts[:, 0].copy(), history[:rows], Y[4, 0]

@@ -20,10 +20,16 @@ METHOD_ADAPTIVE, METHOD_FIXED = 0, 1
 STATUS_OK = 0
 STATUS_MIN_STEP = 1
 STATUS_NONFINITE = 2
+STATUS_MAX_STEPS = 3
+STATUS_FIXED_STEP_ERROR = 4
 STATUS_MESSAGES = {
     STATUS_OK: "ok",
     STATUS_MIN_STEP: "step size fell below min_step with the error still above tolerance",
     STATUS_NONFINITE: "the state became non-finite (NaN or inf)",
+    STATUS_MAX_STEPS: "max_steps steps were taken before the end of the run: "
+    "raise [solver] max_steps or loosen the tolerances",
+    STATUS_FIXED_STEP_ERROR: "a fixed step's error estimate exceeded the tolerances: "
+    'make [solver] step smaller or use method = "adaptive"',
 }
 
 # Columns of a recorded time history, in the order the kernel writes them.
@@ -77,3 +83,4 @@ class SolverSettings(NamedTuple):
     min_step: float  # [s]
     max_step: float  # [s]
     step: float  # [s], the step of METHOD_FIXED
+    max_steps: int  # accepted and rejected steps a landing may take [-]

@@ -30,7 +30,7 @@ def main(argv):
         sys.exit(__doc__)
     target, out, *inputs = argv
     frames = [pd.read_parquet(p) for p in inputs]
-    config, _ = load_config(BASELINE)
+    config = load_config(BASELINE)
     out = Path(out)
     with atomic_path(out) as tmp:
         if target == "fig3":

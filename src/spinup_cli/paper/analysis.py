@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 
 from ..config import parse_config
-from ..sweep import sweep
+from ..orchestration import sweep
 from .reference import TABLE3_SLIPS, TABLE3_SPEEDS, TABLE3_WEAR
 
 #: MODEL.md's switches and the values the report compares.

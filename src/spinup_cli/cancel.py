@@ -1,0 +1,71 @@
+"""Stopping compiled work from Python: Ctrl-C and SIGTERM within a fraction of a second.
+
+A signal handler runs only in the main thread, and only between bytecodes: a
+landing integrated in compiled code on the main thread would hold it off for
+as long as the landing takes (minutes, for a long one). So the kernels take
+an abort flag, a one-element array they read at every step, and
+:func:`call_interruptibly` runs them in a thread while the main thread waits
+where signals reach it; on an interrupt it sets the flag, and the kernel
+returns at its next step.
+"""
+
+import threading
+
+import numpy as np
+
+STOP_WAIT = 1.0  # s an interrupted call is given to return before it is left behind
+POLL = 0.05  # s between the waiting main thread's looks
+
+
+class Interrupted(KeyboardInterrupt):
+    """A computation stopped by its abort flag: its results are incomplete."""
+
+
+class AbortFlag:
+    """The flag the kernels read: ``array`` is what they are passed."""
+
+    def __init__(self):
+        self.array = np.zeros(1, dtype=np.int64)
+
+    def set(self):
+        self.array[0] = 1
+
+    def is_set(self):
+        return bool(self.array[0])
+
+    def raise_if_set(self):
+        if self.is_set():
+            raise Interrupted
+
+
+def call_interruptibly(function, abort, *args):
+    """``function(*args)``, with Ctrl-C and SIGTERM handled meanwhile.
+
+    From the main thread, the call runs in a daemon thread; an exception in
+    the main thread while it waits (KeyboardInterrupt) sets ``abort``, gives
+    the call ``STOP_WAIT`` seconds to return, and is raised. From any other
+    thread, where no signal is delivered, it is a plain call.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return function(*args)
+    outcome = {}
+
+    def target():
+        try:
+            outcome["value"] = function(*args)
+        except BaseException as exc:  # noqa: BLE001 - handed to the waiting thread
+            outcome["error"] = exc
+
+    # A daemon: a call that does not return in time must not hold the exit.
+    thread = threading.Thread(target=target, name="spinup-kernel", daemon=True)
+    thread.start()
+    try:
+        while thread.is_alive():
+            thread.join(POLL)
+    except BaseException:
+        abort.set()
+        thread.join(STOP_WAIT)
+        raise
+    if "error" in outcome:
+        raise outcome["error"]
+    return outcome["value"]

@@ -1,0 +1,363 @@
+"""Sweep orchestration: chunks solved by :mod:`.chunks`, checkpointed, assembled.
+
+Workers only compute; this parent process checkpoints each finished chunk and
+appends it to the output in grid order as soon as the chunks before it are
+in, so data flows one way: grid -> chunks -> checkpoints -> Parquet, and the
+file is complete moments after the last chunk. Resuming verifies the
+checkpoints, recomputes any that is damaged and skips the rest. One sweep
+writes an output at a time (:class:`~.storage.SweepLock`).
+"""
+
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pyarrow.parquet as pq
+
+from . import __version__
+from .chunks import BackendUnavailable, ChunkPlan, ChunksLost, LocalProcesses, PendingChunks
+from .config import as_config
+from .grid import Grid
+from .landing import Problem, output_columns
+from .progress import Silent
+from .storage import (
+    Checkpoints,
+    GridOrderWriter,
+    OutputInUse,
+    SweepLock,
+    check_complete,
+    count_bottomed,
+    count_failures,
+    file_metadata,
+    is_disk_full,
+    output_problem,
+    read_metadata,
+    schema,
+    to_table,
+)
+
+
+class SweepError(Exception):
+    """A sweep that cannot start as asked; nothing was run or written."""
+
+
+class SweepIncomplete(Exception):
+    """A sweep stopped part-way; its completed chunks are kept for --resume."""
+
+
+class SweepInterrupted(KeyboardInterrupt):
+    """Ctrl-C or SIGTERM during a sweep; ``kept`` says what is kept for --resume."""
+
+    def __init__(self, kept):
+        super().__init__(kept)
+        self.kept = kept  # one sentence
+
+
+@dataclass(frozen=True)
+class SweepReport:
+    points: int
+    failures: int
+    wall_time: float  # s, all of it
+    computed: int  # points integrated in this run (fewer after --resume)
+    output: Path | None
+    backend: str = ""  # where the chunks ran, in words
+    compute_time: float = math.nan  # s, from the kernels loaded to the last chunk
+    compile_time: float = 0.0  # s spent compiling the kernels (a cold cache), else 0
+    bottomed: int = 0  # points whose tire bottomed on its rim
+    already_complete: bool = False  # --resume found the output complete: nothing ran
+    recomputed: tuple = ()  # chunks whose damaged checkpoints were recomputed
+
+    @property
+    def rate(self):
+        """Landings per second of computing, compile time left out."""
+        return self.computed / self.compute_time if self.compute_time > 0 else math.nan
+
+
+def _stderr(line):
+    print(f"spinup: {line}", file=sys.stderr, flush=True)
+
+
+def sweep(config, workers=2, progress=None, backend=None):
+    """Run a config's grid in memory; return a pandas DataFrame in grid order.
+
+    config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
+    backend: where the chunks run (default ``LocalProcesses(workers)``; or a
+    :class:`spinup_cli.cluster.DaskCluster`).
+    The same chunks and kernels as ``spinup sweep``, without a file. Raises
+    the backend's ``BackendUnavailable`` when it cannot start and
+    ``ChunksLost`` when it stops part-way (:mod:`.chunks`).
+    """
+    import pandas as pd
+
+    config = as_config(config)
+    progress = progress or Silent()
+    grid = Grid.from_config(config)
+    plan = ChunkPlan.for_grid(grid)
+    problem = Problem.from_config(config)
+    backend = backend or LocalProcesses(workers)
+    results = {}
+    backend.open()
+    try:
+        backend.prepare(problem, grid)
+        progress.start(0)
+        for chunk, columns in backend.solve(problem, grid, plan, PendingChunks(plan)):
+            results[chunk] = columns
+            progress.update(len(columns["status"]))
+    finally:
+        progress.close()
+        backend.close()
+    names = output_columns(config)
+    frames = [pd.DataFrame({n: results[c][n] for n in names}) for c in range(plan.count)]
+    return pd.concat(frames, ignore_index=True)
+
+
+def _manifest(config, plan):
+    return {
+        "config_hash": config.digest(),
+        "points": plan.points,
+        "chunk_points": plan.chunk_points,
+        "version": __version__,
+    }
+
+
+def _prepare(config, output, plan, resume, force):
+    """Decide what may run, under the output's lock; raise SweepError if it may not.
+
+    Returns the checkpoints and whether the output is already complete.
+    """
+    checkpoints = Checkpoints(output)
+    digest = config.digest()
+    if checkpoints.folder.exists() and not checkpoints.folder.is_dir():
+        raise SweepError(
+            f"{checkpoints.folder} is a file, not a sweep's checkpoint folder; "
+            "move it away or choose another --output"
+        )
+    if output.exists() and not force:
+        if not resume:
+            raise SweepError(
+                f"{output} exists; pass --force to replace it or --resume to finish it"
+            )
+        try:
+            finished_hash = read_metadata(output).get("config_hash")
+        except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
+            raise SweepError(f"{output} exists and is not a readable sweep file ({exc})") from None
+        if finished_hash != digest:
+            raise SweepError(
+                f"{output} holds a sweep of a different config; "
+                "pass --force to replace it, or another --output"
+            )
+        return checkpoints, True
+    if checkpoints.exists() and not force:
+        if not resume:
+            raise SweepError(
+                f"{checkpoints.folder} holds an unfinished sweep; "
+                "pass --resume to continue it or --force to start over"
+            )
+        try:
+            manifest = checkpoints.read_manifest()
+        except (OSError, ValueError):
+            manifest = {}
+        if manifest != _manifest(config, plan):
+            if manifest.get("config_hash") == digest:
+                raise SweepError(
+                    f"{checkpoints.folder} holds an unfinished sweep of this config, cut "
+                    f"into chunks of {manifest.get('chunk_points', '?')} points by spinup "
+                    f"{manifest.get('version', '?')} (spinup {__version__} cuts "
+                    f"{plan.chunk_points}); pass --force to start over"
+                )
+            raise SweepError(
+                f"{checkpoints.folder} holds an unfinished sweep of a different config "
+                f"(hash {str(manifest.get('config_hash', '?'))[:12]}, this config "
+                f"{digest[:12]}); resume with the config it was started with, "
+                "or pass --force to start over"
+            )
+    if not os.access(output.parent, os.W_OK | os.X_OK):
+        raise SweepError(
+            f"the output folder {output.parent} is not writable; choose another --output"
+        )
+    return checkpoints, False
+
+
+def _output_folder(output):
+    """Create the output's folder; return the folders created (to undo on refusal)."""
+    made = []
+    folder = output.parent
+    while not folder.exists():
+        made.append(folder)
+        folder = folder.parent
+    try:
+        output.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SweepError(
+            f"cannot create the output folder {output.parent}: {exc.strerror}"
+        ) from None
+    return made
+
+
+def sweep_to_file(config, output, resume=False, force=False, progress=None, backend=None, log=None):
+    """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
+
+    config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
+    backend: where the chunks run (default ``LocalProcesses()``, 2 workers).
+    log: a function taking one line for stderr (default: printed there).
+    Raises :class:`SweepError` before anything runs when the sweep may not
+    start (another sweep holds the output, the backend cannot start),
+    :class:`SweepIncomplete` (checkpoints kept) when it stops early, and
+    :class:`SweepInterrupted` on Ctrl-C or SIGTERM, checkpoints kept likewise.
+    """
+    started = time.monotonic()
+    config = as_config(config)
+    output = Path(output)
+    problem = output_problem(output)
+    if problem:
+        raise SweepError(f"output {output}: {problem}")
+    if output.is_dir():
+        raise SweepError(f"output {output}: is a folder; give a file name")
+    made = _output_folder(output)
+    lock = SweepLock(output)
+    try:
+        lock.acquire()
+    except OutputInUse as exc:
+        _remove_folders(made)
+        raise SweepError(
+            f"{output} is being written by {exc}; wait for it to finish or stop it "
+            "(its completed chunks are kept for --resume), or choose another --output"
+        ) from None
+    except OSError as exc:
+        _remove_folders(made)
+        raise SweepError(f"cannot lock {lock.path}: {exc.strerror or exc}") from None
+    try:
+        return _sweep_locked(
+            config, output, resume, force, progress or Silent(), backend, log or _stderr, started
+        )
+    except SweepError:
+        lock.release()
+        _remove_folders(made)
+        raise
+    finally:
+        lock.release()
+
+
+def _remove_folders(made):
+    for folder in made:  # innermost first
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+
+
+def _sweep_locked(config, output, resume, force, progress, backend, log, started):
+    grid = Grid.from_config(config)
+    plan = ChunkPlan.for_grid(grid)
+    checkpoints, complete = _prepare(config, output, plan, resume, force)
+    if complete:
+        table = pq.read_table(output, columns=["status", "tire_bottomed"])
+        return SweepReport(
+            grid.size,
+            count_failures(table),
+            time.monotonic() - started,
+            0,
+            output,
+            bottomed=count_bottomed(table),
+            already_complete=True,
+        )
+    backend = backend or LocalProcesses()
+    try:
+        backend.open()
+    except BackendUnavailable as exc:
+        raise SweepError(str(exc)) from None
+    table_schema = schema(output_columns(config))
+    digest = config.digest()
+    final_schema = table_schema.with_metadata(file_metadata(config))
+    resumed = checkpoints.exists() and not force
+    try:
+        if force:
+            checkpoints.remove()
+        done, damaged = checkpoints.verify(plan.size) if resumed else (set(), [])
+        for chunk, reason in damaged:
+            log(f"the checkpoint of chunk {chunk} is damaged ({reason}); it is recomputed")
+        checkpoints.start(_manifest(config, plan))
+        problem = Problem.from_config(config)
+        compiling = backend.needs_compile()
+        if compiling:
+            log(
+                "compiling the kernels for this machine, once (15-60 s); "
+                "later sweeps load them in a fraction of a second"
+            )
+        loading = time.monotonic()
+        backend.prepare(problem, grid)  # here, where Ctrl-C reaches a compile
+        computing = time.monotonic()
+        pending = PendingChunks(plan, done)
+        progress.start(plan.points - pending.points)
+        tmp = checkpoints.assembling
+        try:
+            with pq.ParquetWriter(tmp, final_schema, write_page_checksum=True) as writer:
+                in_order = GridOrderWriter(writer, checkpoints, table_schema, plan.count, done)
+                computed = _run_chunks(backend, problem, grid, plan, pending, in_order, progress)
+                in_order.finish()
+            # Renamed into place only once its footer says it is the whole sweep.
+            check_complete(tmp, grid.size, plan.count, digest)
+            os.replace(tmp, output)
+        finally:
+            tmp.unlink(missing_ok=True)
+        where = str(backend)  # where the chunks ran, known now (and before a Dask close)
+    except KeyboardInterrupt:
+        raise SweepInterrupted(_kept(checkpoints, plan, resumed)) from None
+    except OSError as exc:
+        what = "the disk is full" if is_disk_full(exc) else f"writing failed ({exc})"
+        raise SweepIncomplete(
+            f"{what}; {_kept(checkpoints, plan, True)}; free space and rerun with --resume"
+            if is_disk_full(exc)
+            else f"{what}; {_kept(checkpoints, plan, True)}"
+        ) from None
+    finally:
+        progress.close()
+        backend.close()
+    checkpoints.remove()
+    finished = time.monotonic()
+    return SweepReport(
+        grid.size,
+        in_order.failures,
+        finished - started,
+        computed,
+        output,
+        where,
+        compute_time=finished - computing,
+        compile_time=(computing - loading) if compiling else 0.0,
+        bottomed=in_order.bottomed,
+        recomputed=tuple(chunk for chunk, _ in damaged),
+    )
+
+
+def _kept(checkpoints, plan, keep_empty):
+    """What an interrupted sweep leaves for --resume, in words.
+
+    With nothing computed, and nothing that was there before (``keep_empty``
+    false), the checkpoint folder goes: there is nothing to resume.
+    """
+    chunks = checkpoints.done() if checkpoints.folder.is_dir() else set()
+    if not chunks and not keep_empty:
+        checkpoints.remove()
+        return "no chunk was complete, so nothing is kept"
+    points = sum(plan.size(c) for c in chunks)
+    return (
+        f"{len(chunks)} of {plan.count} chunks ({points} of {plan.points} points) are kept "
+        f"in {checkpoints.folder}: rerun with --resume"
+    )
+
+
+def _run_chunks(backend, problem, grid, plan, pending, in_order, progress):
+    """Solve every chunk of ``pending`` into ``in_order``; return the points computed."""
+    computed = 0
+    try:
+        for chunk, columns in backend.solve(problem, grid, plan, pending):
+            table = to_table(columns, in_order.schema)
+            in_order.add(chunk, table)
+            computed += table.num_rows
+            progress.update(table.num_rows)
+    except ChunksLost as exc:
+        raise SweepIncomplete(f"{exc}; {_kept(in_order.checkpoints, plan, True)}") from None
+    return computed
