@@ -268,3 +268,86 @@ def test_check_warns_when_the_tire_would_bottom_on_its_rim(tmp_path):
     calm = tmp_path / "calm.toml"
     calm.write_text("[landing]\nsink_rate = 0.5\n")
     assert "warning" not in invoke("check", calm).output
+
+
+THREE_AXES = (
+    "[solver]\nmax_step = 2e-3\n[sweep]\nslip_ratio = [0.0, 1.0]\n"
+    "touchdown_speed = [70.0, 80.0]\nsink_rate = [1.5, 2.5, 3.0]\n"
+)
+
+
+@pytest.fixture
+def three_axes(tmp_path):
+    config = tmp_path / "three.toml"
+    config.write_text(THREE_AXES)
+    out = tmp_path / "three.parquet"
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    return out
+
+
+def test_show_gives_every_slice_of_a_third_axis_labelled(three_axes):
+    result = invoke("show", three_axes)
+    assert result.exit_code == 0, result.output
+    titles = [line for line in result.output.splitlines() if line.startswith("wear")]
+    assert titles == [
+        f"wear [N s] by slip_ratio (rows) and touchdown_speed (columns), at sink_rate = {z} m/s"
+        for z in ("1.5", "2.5", "3")
+    ]
+    frame = pd.read_parquet(three_axes)
+    for z in (1.5, 2.5, 3.0):
+        # every slice's numbers are in the output: the rows of that sink rate
+        last = frame[(frame.sink_rate == z) & (frame.slip_ratio == 1.0)]
+        assert " ".join(f"{w:.0f}" for w in last.wear) in " ".join(result.output.split())
+
+
+def test_show_where_picks_one_slice(three_axes):
+    result = invoke("show", three_axes, "--where", "sink_rate=2.5")
+    assert result.exit_code == 0, result.output
+    assert result.output.splitlines()[0].endswith("at sink_rate = 2.5 m/s")
+    assert result.output.count("wear [N s] by") == 1
+    across = invoke("show", three_axes, "--rows", "sink_rate", "--where", "slip_ratio=1")
+    assert across.output.splitlines()[0] == (
+        "wear [N s] by sink_rate (rows) and touchdown_speed (columns), at slip_ratio = 1"
+    )
+
+
+def test_show_asks_for_where_when_slices_are_too_many(tmp_path):
+    config = tmp_path / "many.toml"
+    config.write_text(
+        "[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = [0.0, 1.0]\n"
+        "touchdown_speed = [70.0, 80.0]\nsink_rate = { start = 0.5, stop = 3.0, num = 21 }\n"
+    )
+    out = tmp_path / "many.parquet"
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    result = invoke("show", out)
+    assert result.exit_code == 2
+    assert "21 slices of sink_rate (21 values)" in result.output and "--where" in result.output
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--rows", "wear"], "--rows wear: not an axis"),
+        (["--columns", "status"], "--columns status: not an axis"),
+        (["--rows", "sink_rate", "--columns", "sink_rate"], "both sink_rate"),
+        (["--format", "%%"], "--format %%: not a number format"),
+        (["--format", "q"], "--format q: not a number format"),
+        (["--values", "slip_ratio"], "is an axis"),
+        (["--where", "sink_rate=9"], "has no such value; it has 1.5, 2.5, 3"),
+        (["--where", "sink_rate"], "give AXIS=VALUE"),
+        (["--where", "mass=1"], "give AXIS=VALUE"),
+        (["--where", "sink_rate=x"], "not a number"),
+        (["--where", "sink_rate=1.5", "--where", "sink_rate=3"], "fixed twice"),
+    ],
+)
+def test_show_bad_options_exit_2(three_axes, args, message):
+    result = invoke("show", three_axes, *args)
+    assert result.exit_code == 2, result.output
+    assert message in result.output
+
+
+def test_show_refuses_a_run_history(tmp_path):
+    history = tmp_path / "h.parquet"
+    assert invoke("run", "configs/baseline.toml", "--output", history).exit_code == 0
+    result = invoke("show", history)
+    assert result.exit_code == 2 and "not a sweep file" in result.output

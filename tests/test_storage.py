@@ -7,7 +7,16 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from spinup_cli.storage import Checkpoints, GridOrderWriter, count_failures, schema, to_table
+from spinup_cli.storage import (
+    Checkpoints,
+    GridOrderWriter,
+    OutputInUse,
+    SweepLock,
+    check_complete,
+    count_failures,
+    schema,
+    to_table,
+)
 
 COLUMNS = ["slip_ratio", "wear", "steps", "status"]
 
@@ -103,3 +112,65 @@ def test_failures_are_the_rows_not_ok():
     table = pa.table({"status": pa.chunked_array([["ok", "a"], [], ["b", "ok", "a"]])})
     assert count_failures(table) == 3
     assert count_failures(pa.table({"status": pa.array([], pa.string())})) == 0
+
+
+def test_damaged_checkpoints_are_found_and_removed(tmp_path):
+    tables = chunk_tables(4)
+    checkpoints = Checkpoints(tmp_path / "out.parquet")
+    checkpoints.start({})
+    for chunk, table in enumerate(tables):
+        checkpoints.write_chunk(chunk, table)
+    files = sorted(checkpoints.folder.glob("chunk-*.parquet"))
+    data = files[1].read_bytes()
+    files[1].write_bytes(data[:100] + b"\xff" + data[101:])  # one byte, length kept
+    files[2].write_bytes(data[:10])
+    good, damaged = checkpoints.verify(lambda chunk: 5)
+    assert good == {0, 3}
+    assert [chunk for chunk, _ in damaged] == [1, 2]
+    assert "SHA-256" in damaged[0][1]
+    assert checkpoints.done() == {0, 3}
+    assert checkpoints.read_chunk(3, schema(COLUMNS)).equals(tables[3])
+    wrong_size = Checkpoints(tmp_path / "other.parquet")
+    wrong_size.start({})
+    wrong_size.write_chunk(0, tables[0])
+    assert wrong_size.verify(lambda chunk: 64)[0] == set()
+
+
+def test_a_file_short_of_its_rows_is_not_complete(tmp_path):
+    tables = chunk_tables(3)
+    file_schema = schema(COLUMNS).with_metadata({"spinup.config_hash": "abc"})
+    path = tmp_path / "short.parquet"
+    in_order_file(path, tables[:2], file_schema)
+    check_complete(path, 10, 2, "abc")  # what it holds
+    for rows, groups, digest in ((15, 3, "abc"), (10, 2, "abd")):
+        with pytest.raises(RuntimeError, match="not"):
+            check_complete(path, rows, groups, digest)
+
+
+LOCK_CHILD = """
+import sys, time
+from spinup_cli.storage import SweepLock
+lock = SweepLock(sys.argv[1]).acquire()
+print("held", flush=True)
+time.sleep(60)
+"""
+
+
+def test_one_lock_per_output_and_none_left_by_a_killed_holder(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "o.parquet"
+    holder = subprocess.Popen(
+        [sys.executable, "-c", LOCK_CHILD, str(out)], stdout=subprocess.PIPE, text=True
+    )
+    assert holder.stdout.readline().strip() == "held"
+    with pytest.raises(OutputInUse, match=f"process {holder.pid}"):
+        SweepLock(out).acquire()
+    holder.kill()
+    holder.wait()
+    assert (tmp_path / "o.parquet.lock").exists()  # the file stays; its lock went with it
+    with SweepLock(out):
+        with pytest.raises(OutputInUse):
+            SweepLock(out).acquire()
+    assert not (tmp_path / "o.parquet.lock").exists()

@@ -1,11 +1,15 @@
 """`spinup sweep`: fan-out, checkpoints, resume, failures, metadata (issue 3)."""
 
+import errno
 import json
 import os
+import re
+import resource
 import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pandas as pd
 import pyarrow.parquet as pq
@@ -301,3 +305,261 @@ def test_progress_lines_off_a_terminal(write_config, tmp_path):
     assert proc.returncode == 0, err
     assert out == ""  # stdout stays for results
     assert "45 points, 0 failed" in err and "landings/s" in err
+
+
+# ---- Issue 13: what a newcomer's trial broke ---------------------------------
+
+LONGER = "[solver]\nmax_step = 2e-4\n" + RESUMABLE  # a few seconds on two workers
+
+
+def clean_bytes(config, tmp_path):
+    clean = tmp_path / "clean.parquet"
+    result = invoke("sweep", config, "--output", clean, "--workers", 1, "--quiet", "--force")
+    assert result.exit_code == 0, result.output
+    return clean.read_bytes()
+
+
+def test_a_second_sweep_on_a_running_output_is_refused(write_config, tmp_path):
+    config = write_config(LONGER)
+    out = tmp_path / "busy.parquet"
+    proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
+    wait_for_chunks(tmp_path / "busy.parquet.partial", 1, proc)
+    other = write_config(RESUMABLE, "other.toml")
+    for args in ((config, "--resume"), (config, "--force"), (other, "--force")):
+        second = invoke("sweep", args[0], "--output", out, args[1], "--quiet")
+        assert second.exit_code == 2, second.output
+        assert f"being written by the sweep of process {proc.pid}" in second.output
+    assert proc.wait(timeout=300) == 0
+    assert out.read_bytes() == clean_bytes(config, tmp_path)
+    assert not (tmp_path / "busy.parquet.lock").exists()
+    assert not (tmp_path / "busy.parquet.partial").exists()
+
+
+def damage(path, how):
+    data = path.read_bytes()
+    if how == "overwritten":  # in place, the length kept: a torn or corrupted write
+        middle = len(data) // 2
+        path.write_bytes(data[:middle] + bytes(64) + data[middle + 64 :])
+    elif how == "truncated":
+        path.write_bytes(data[: len(data) // 3])
+    else:
+        path.write_bytes(b"")
+
+
+@pytest.mark.parametrize("how", ["overwritten", "truncated", "empty"])
+def test_a_damaged_checkpoint_is_recomputed_not_used(write_config, tmp_path, how):
+    config = write_config(RESUMABLE)
+    out = tmp_path / "d.parquet"
+    partial = tmp_path / "d.parquet.partial"
+    proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
+    wait_for_chunks(partial, 10, proc)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    victim = sorted(partial.glob("chunk-*.parquet"))[3]
+    damage(victim, how)
+    resumed = spinup(
+        "sweep", config, "--output", out, "--resume", "--quiet", stderr=subprocess.PIPE, text=True
+    )
+    _, err = resumed.communicate(timeout=300)
+    assert resumed.returncode == 0, err
+    said = [line for line in err.splitlines() if "damaged" in line]
+    assert len(said) == 1 and victim.name in said[0] and "recomputed" in said[0], err
+    assert "Traceback" not in err
+    assert out.read_bytes() == clean_bytes(config, tmp_path)
+
+
+def test_a_full_disk_is_one_line_exit_3_and_resumes(write_config, tmp_path, monkeypatch):
+    config = write_config(RESUMABLE)
+    out = tmp_path / "full.parquet"
+    written = []
+    real = Checkpoints.write_chunk
+
+    def fills_up(self, chunk, table):
+        if len(written) == 5:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(self.folder))
+        written.append(chunk)
+        real(self, chunk, table)
+
+    monkeypatch.setattr(Checkpoints, "write_chunk", fills_up)
+    result = invoke("sweep", config, "--output", out, "--workers", 1, "--quiet")
+    assert result.exit_code == 3
+    assert result.output.count("\n") == 1, result.output
+    assert "the disk is full" in result.output and "--resume" in result.output
+    assert "5 of 81 chunks" in result.output
+    assert not out.exists()
+    monkeypatch.setattr(Checkpoints, "write_chunk", real)
+    assert invoke("sweep", config, "--output", out, "--resume", "--quiet").exit_code == 0
+    assert out.read_bytes() == clean_bytes(config, tmp_path)
+
+
+def _limit_file_size():
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write past the limit fails with EFBIG
+    resource.setrlimit(resource.RLIMIT_FSIZE, (300_000, 300_000))
+
+
+def test_a_write_the_system_refuses_is_one_line_exit_3(write_config, tmp_path):
+    """A real OS error: a file size limit (ulimit -f) stops the growing output."""
+    config = write_config(RESUMABLE)
+    out = tmp_path / "limited.parquet"
+    proc = spinup(
+        "sweep",
+        config,
+        "--output",
+        out,
+        "--workers",
+        1,
+        "--quiet",
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=_limit_file_size,
+    )
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 3, err
+    assert len(err.splitlines()) == 1 and "File too large" in err, err
+    assert not out.exists()
+    assert invoke("sweep", config, "--output", out, "--resume", "--quiet").exit_code == 0
+    assert out.read_bytes() == clean_bytes(config, tmp_path)
+
+
+LONG_LANDING = "[solver]\nduration = 50000.0\nmax_steps = 100000000\n"  # 5e7 steps: a minute
+
+
+def stopped_within(proc, signum, settle=3.0):
+    """Send ``signum`` once ``proc`` has run ``settle`` s; return (seconds to exit, stderr)."""
+    time.sleep(settle)
+    assert proc.poll() is None, "it ended before it could be interrupted"
+    sent = time.monotonic()
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=60)
+    return time.monotonic() - sent, err
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_one_long_landing_in_one_process_stops_at_once(write_config, tmp_path, signum):
+    config = write_config(LONG_LANDING + "[sweep]\nslip_ratio = 1.0\n")
+    out = tmp_path / "long.parquet"
+    proc = spinup(
+        "sweep", config, "--output", out, "--workers", 1, stderr=subprocess.PIPE, text=True
+    )
+    took, err = stopped_within(proc, signum)
+    assert proc.returncode == 130, err
+    assert took < 1.5, took
+    assert "no chunk was complete, so nothing is kept" in err and "--resume" not in err
+    assert list(tmp_path.iterdir()) == [config]  # no checkpoints, lock or output left
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_run_of_a_long_landing_stops_at_once(write_config, signum):
+    config = write_config(LONG_LANDING)
+    proc = spinup("run", config, stderr=subprocess.PIPE, text=True)
+    took, err = stopped_within(proc, signum)
+    assert proc.returncode == 130, err
+    assert took < 1.5, took
+
+
+def test_an_interrupt_stops_every_worker_within_a_second(write_config, tmp_path):
+    config = write_config("[solver]\nduration = 100.0\n" + RESUMABLE)  # long landings
+    proc = spinup("sweep", config, "--output", tmp_path / "w.parquet", "--workers", 2)
+    time.sleep(4)
+    workers = children(proc.pid)
+    assert workers and proc.poll() is None
+    took, _ = stopped_within(proc, signal.SIGTERM, settle=0)
+    assert proc.returncode == 130 and took < 1.5, took
+    deadline = time.monotonic() + 1.5
+    while any(alive(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not any(alive(w) for w in workers)
+
+
+def test_memory_does_not_grow_with_the_grid(write_config, tmp_path):
+    """10^18 points: the parent's memory before and while chunks run is that of a small grid."""
+    config = write_config(
+        "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 1000000 }\n"
+        "touchdown_speed = { start = 50.0, stop = 100.0, num = 1000000 }\n"
+        "sink_rate = { start = 0.0, stop = 3.0, num = 1000000 }\n"
+    )
+    proc = spinup("sweep", config, "--output", tmp_path / "huge.parquet", stderr=subprocess.PIPE)
+    time.sleep(5)
+    peak = int(re.search(r"VmHWM:\s+(\d+) kB", Path(f"/proc/{proc.pid}/status").read_text())[1])
+    took, _ = stopped_within(proc, signal.SIGINT, settle=0)
+    assert proc.returncode == 130 and took < 1.5, took
+    assert peak < 400_000, f"{peak} kB"  # it grew by 250 MB/s before any landing
+
+
+def test_quiet_still_says_that_points_failed(write_config, tmp_path):
+    config = write_config(
+        '[solver]\nmethod = "fixed"\nstep = 0.05\n[sweep]\nslip_ratio = [0.0, 1.0]\n'
+    )
+    result = invoke("sweep", config, "--output", tmp_path / "q.parquet", "--quiet")
+    assert result.exit_code == 1
+    assert result.output.count("\n") == 1 and "2 of 2 points failed" in result.output
+
+
+def test_resume_of_a_complete_output_says_so(write_config, tmp_path):
+    config = write_config(SMALL)
+    out = tmp_path / "done.parquet"
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    before = out.read_bytes()
+    result = invoke("sweep", config, "--output", out, "--resume")
+    assert result.exit_code == 0
+    assert "already complete: 45 points, 0 failed" in result.output
+    assert "landings/s" not in result.output and out.read_bytes() == before
+
+
+@pytest.mark.parametrize("force", [[], ["--force"]])
+def test_a_file_named_like_the_checkpoint_folder_is_left_alone(write_config, tmp_path, force):
+    config = write_config(SMALL)
+    (tmp_path / "x.parquet.partial").write_text("mine")
+    result = invoke("sweep", config, "--output", tmp_path / "x.parquet", *force)
+    assert result.exit_code == 2 and "is a file, not a sweep's checkpoint folder" in result.output
+    assert (tmp_path / "x.parquet.partial").read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["config.toml", "x.parquet.partial"]
+
+
+@pytest.mark.parametrize("name", ["out.csv", "out.txt", "out", "o" * 300 + ".parquet"])
+def test_outputs_that_are_not_parquet_files_are_refused(write_config, tmp_path, name):
+    config = write_config(SMALL)
+    result = invoke("sweep", config, "--output", tmp_path / name)
+    assert result.exit_code == 2, result.output
+    assert ".parquet" in result.output or "bytes long" in result.output
+    assert list(tmp_path.iterdir()) == [config]
+    via_config = write_config(SMALL + f'[output]\npath = "{tmp_path / name}"\n', "c2.toml")
+    assert invoke("sweep", via_config).exit_code == 2
+
+
+def test_tire_bottomed_marks_deflection_past_the_rim(write_config, tmp_path):
+    config = write_config("[sweep]\nsink_rate = [0.3, 2.0]\nslip_ratio = [1.0, 0.0]\n")
+    out = tmp_path / "b.parquet"
+    result = invoke("sweep", config, "--output", out)
+    assert result.exit_code == 0
+    frame = pd.read_parquet(out)
+    section = 0.622 - 0.255  # tire radius less rim radius [m]
+    for row in frame.itertuples():
+        history = run_landing(load_config(config), row.slip_ratio, None, row.sink_rate, True)
+        deepest = history.history["vertical_load"].max() / 1.7e6  # F_R / k_t [m]
+        assert row.tire_bottomed == (deepest > section), row
+    assert frame.tire_bottomed.tolist() == [False, True, False, True]
+    assert "2 with the tire bottomed on its rim" in result.output
+    field = pq.read_schema(out).field("spinup_time")
+    assert b"NaN with status ok" in field.metadata[b"description"]
+
+
+def test_a_cold_cache_says_it_compiles_and_keeps_it_out_of_the_rate(write_config, tmp_path):
+    config = write_config(SMALL)
+    env = dict(os.environ, SPINUP_CACHE_DIR=str(tmp_path / "cache"), SPINUP_AOT="0")
+    proc = spinup(
+        "sweep",
+        config,
+        "--output",
+        tmp_path / "c.parquet",
+        env=env,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, err
+    assert "compiling the kernels for this machine, once" in err
+    summary = re.search(r"45 points.*?([\d.]+) s \((\d+) s of it compiling.*?(\d+) landings/s", err)
+    wall, compiling, rate = float(summary[1]), float(summary[2]), float(summary[3])
+    assert compiling > 0.5 * wall  # the compile is most of this run...
+    assert rate > 5 * 45 / wall  # ...and not in its rate

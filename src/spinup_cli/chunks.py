@@ -10,6 +10,7 @@ is one call into compiled code. This module only computes: it imports no
 Parquet, pandas or config code, so that each worker process stays small.
 """
 
+import dataclasses
 import functools
 import gc
 import math
@@ -99,13 +100,15 @@ def _exit_with_parent(parent):
 
 
 def load_kernels(problem, grid):
-    """Load the batched kernel, by solving one point; compiles it if the cache is cold.
+    """Load the batched kernel, by solving one point for no time; compiles it if
+    the cache is cold.
 
     In the main thread, before any worker starts: Ctrl-C reaches a compile
-    there, and every worker then finds the kernels cached (a forked one has
-    them already).
+    there (a landing would not let it go), and every worker then finds the
+    kernels cached (a forked one has them already).
     """
-    solve_points(problem, *grid.points(0, 1))
+    instant = dataclasses.replace(problem, solver=problem.solver._replace(duration=0.0))
+    solve_points(instant, *grid.points(0, 1))
 
 
 def start_method():

@@ -1,4 +1,4 @@
-"""The ``spinup`` command line (docs/cli.md).
+"""The ``spinup`` command line (README.md, "The commands").
 
 Exit status: 0 done; 1 the sweep ran but some points failed (marked in the
 output); 2 bad usage or a bad config, nothing run and nothing written;
@@ -338,8 +338,6 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     from .storage import output_problem
 
     option = "--output" if ctx_option_given("output") else f"{config_path}: output.path"
-    if output.is_dir():
-        raise BadInput(f"{option} {output}: is a folder; give a file name")
     problem = output_problem(output)
     if problem:
         raise BadInput(f"{option} {output}: {problem}")

@@ -214,8 +214,6 @@ def sweep_to_file(config, output, resume=False, force=False, progress=None, back
     problem = output_problem(output)
     if problem:
         raise SweepError(f"output {output}: {problem}")
-    if output.is_dir():
-        raise SweepError(f"output {output}: is a folder; give a file name")
     made = _output_folder(output)
     lock = SweepLock(output)
     try:
@@ -305,14 +303,14 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
             tmp.unlink(missing_ok=True)
         where = str(backend)  # where the chunks ran, known now (and before a Dask close)
     except KeyboardInterrupt:
-        raise SweepInterrupted(_kept(checkpoints, plan, resumed)) from None
+        raise SweepInterrupted(_kept(checkpoints, plan, resumed, RESUME)) from None
     except OSError as exc:
-        what = "the disk is full" if is_disk_full(exc) else f"writing failed ({exc})"
-        raise SweepIncomplete(
-            f"{what}; {_kept(checkpoints, plan, True)}; free space and rerun with --resume"
-            if is_disk_full(exc)
-            else f"{what}; {_kept(checkpoints, plan, True)}"
-        ) from None
+        if is_disk_full(exc):
+            what, then = "the disk is full", "free some space, then rerun with --resume"
+        else:
+            what = "writing failed (" + " ".join(str(exc).split()) + ")"
+            then = "rerun with --resume once that is fixed"
+        raise SweepIncomplete(f"{what}; {_kept(checkpoints, plan, True, then)}") from None
     finally:
         progress.close()
         backend.close()
@@ -332,8 +330,11 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     )
 
 
-def _kept(checkpoints, plan, keep_empty):
-    """What an interrupted sweep leaves for --resume, in words.
+RESUME = "rerun with --resume"
+
+
+def _kept(checkpoints, plan, keep_empty, then=RESUME):
+    """What a sweep stopped early leaves for --resume, and ``then`` what to do, in words.
 
     With nothing computed, and nothing that was there before (``keep_empty``
     false), the checkpoint folder goes: there is nothing to resume.
@@ -345,7 +346,7 @@ def _kept(checkpoints, plan, keep_empty):
     points = sum(plan.size(c) for c in chunks)
     return (
         f"{len(chunks)} of {plan.count} chunks ({points} of {plan.points} points) are kept "
-        f"in {checkpoints.folder}: rerun with --resume"
+        f"in {checkpoints.folder}: {then}"
     )
 
 

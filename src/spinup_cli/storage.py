@@ -7,7 +7,7 @@ carries a SHA-256 of its bytes, so a damaged one is found and recomputed),
 and the output itself, growing a row group per chunk in grid order as the
 chunks finish. The finished file is checked (rows, row groups, config hash),
 renamed into place and the folder removed. ``<name>.lock`` is held, as a
-kernel file lock, for the whole sweep: a second sweep on the same output is
+kernel record lock, for the whole sweep: a second sweep on the same output is
 refused, and a killed one leaves no stale lock (the kernel drops it).
 """
 
@@ -19,6 +19,7 @@ import json
 import os
 import re
 import sys
+import threading
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -37,7 +38,7 @@ STRING_COLUMNS = {"status"}
 BOOL_COLUMNS = {"tire_bottomed"}
 NUMPY_TYPES = {pa.float64(): np.float64, pa.int64(): np.int64}
 SIDE_SUFFIXES = (".partial", ".lock")  # names made beside an output
-DISK_FULL = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG}
+DISK_FULL = {errno.ENOSPC, errno.EDQUOT}
 
 
 class OutputInUse(Exception):
@@ -47,12 +48,10 @@ class OutputInUse(Exception):
 def output_problem(path):
     """Why ``path`` cannot be a sweep's output, in words; None if it can.
 
-    A name, not the file system's state: the suffix, and a name short
-    enough for the names made beside it.
+    A name short enough for the names made beside it, not a folder, and
+    ending in ``.parquet``.
     """
     path = Path(path)
-    if path.suffix.lower() != ".parquet":
-        return f"a sweep writes Parquet: give a file name ending in .parquet, not {path.name!r}"
     longest = max(map(len, SIDE_SUFFIXES))
     try:
         limit = os.pathconf(path.parent if path.parent.is_dir() else ".", "PC_NAME_MAX")
@@ -63,6 +62,10 @@ def output_problem(path):
             f"the file name is {len(os.fsencode(path.name))} bytes long; with {longest} more "
             f"for the checkpoint folder beside it, at most {limit - longest} fit here"
         )
+    if path.is_dir():
+        return "is a folder; give a file name"
+    if path.suffix.lower() != ".parquet":
+        return f"a sweep writes Parquet: give a file name ending in .parquet, not {path.name!r}"
     return None
 
 
@@ -305,8 +308,16 @@ def check_complete(path, rows, row_groups, config_hash):
         )
 
 
+_HELD = set()  # the lock files this process holds
+_HELD_GUARD = threading.Lock()
+
+
 class SweepLock:
-    """``<output>.lock``, held with ``flock`` by one sweep at a time.
+    """``<output>.lock``, held with a POSIX record lock by one sweep at a time.
+
+    A record lock (``lockf``), not ``flock``: it belongs to this process
+    alone, so a forked worker does not inherit it and hold it past a kill -9
+    of this process, and the kernel drops it when this process dies.
 
     The file holds who holds it (process id, command, start), for the
     message another sweep gets. It is removed on release; a sweep that
@@ -320,11 +331,27 @@ class SweepLock:
 
     def acquire(self):
         """Take the lock or raise :class:`OutputInUse`; OSError where it cannot be made."""
+        key = os.path.realpath(self.path)
+        with _HELD_GUARD:
+            # A record lock does not exclude its own process, and closing any
+            # descriptor of the file would drop it: sweeps of this process are
+            # kept apart here, and never open a held lock's file again.
+            if key in _HELD:
+                raise OutputInUse("another sweep of this process")
+            self._lock_file()
+            _HELD.add(key)
+            self.key = key
+        return self
+
+    def _lock_file(self):
         while True:
-            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
             try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
+                fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as exc:
+                if exc.errno not in (errno.EACCES, errno.EAGAIN):
+                    os.close(fd)
+                    raise
                 holder = self._holder(fd)
                 os.close(fd)
                 raise OutputInUse(holder) from None
@@ -341,7 +368,6 @@ class SweepLock:
         holder = {"pid": os.getpid(), "command": command, "started": started}
         os.write(fd, json.dumps(holder).encode())
         self.fd = fd
-        return self
 
     @staticmethod
     def _holder(fd):
@@ -359,9 +385,11 @@ class SweepLock:
     def release(self):
         if self.fd is None:
             return
-        self.path.unlink(missing_ok=True)
-        os.close(self.fd)
-        self.fd = None
+        with _HELD_GUARD:
+            self.path.unlink(missing_ok=True)
+            os.close(self.fd)
+            self.fd = None
+            _HELD.discard(self.key)
 
     def __enter__(self):
         return self.acquire()

@@ -86,7 +86,7 @@ MIN_FACTOR = 0.2
 MAX_FACTOR = 10.0
 ERROR_EXPONENT = -1 / 5  # -1 / (order of the error estimator + 1)
 
-SPINUP_SLIP = 0.01  # spin-up is the first time |λ| <= 0.01 (INTERFACE.md)
+SPINUP_SLIP = 0.01  # spin-up is the first time |λ| <= 0.01 (docs/output.md)
 LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
 
 
