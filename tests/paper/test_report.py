@@ -26,6 +26,8 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     assert float(headline.group(1)) == round(100 * mean, 1)
     ratio = re.search(r"Pre-spun .*?: ([\d.]+)%", text)
     assert float(ratio.group(1)) == round(100 * prespun.summary["wear"] / static.summary["wear"], 2)
+    bottomed = re.search(r"Tire bottomed on its rim .*?: (\d+) of (\d+) Table 3 points", text)
+    assert bottomed.groups() == (str(int(table3.tire_bottomed.sum())), str(len(table3)))
     # The default switches' row in the ranking is the Table 3 sweep itself.
     assert table3_config({}).digest() == config.digest()
     first_row = "| 0.0 | " + " | ".join(f"{w:.0f}" for w in ours.iloc[0]) + " |"

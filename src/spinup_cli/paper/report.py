@@ -67,6 +67,11 @@ def build(table3, table4, static_run, prespun_run, touchdown_load):
         f"(Besselink's measured B747-400 wheel: about {BESSELINK_SPINUP_TIME} s).",
         f"- Wear against initial slip at 75.6 m/s: quadratic fit R² = {r2:.5f} "
         f"(the paper's Table 3 column: R² = {paper_r2:.5f}).",
+        f"- Tire bottomed on its rim (deflection F_R / k_t past the tire radius less the rim "
+        f"radius at the peak load): {int(table3['tire_bottomed'].sum())} of {len(table3)} "
+        f"Table 3 points, {int(table4['tire_bottomed'].sum())} of {len(table4)} Table 4 "
+        "points. The paper's linear tire has no rim; these results are outside its "
+        "validity, and nothing is corrected for it.",
         "",
         "## Table 3: normalized wear V_N [N s], sink rate 2 m/s",
         "",
