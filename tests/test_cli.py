@@ -225,28 +225,44 @@ def test_check_prints_toml_values_not_python_ones():
     assert "# inertia: not set" in result.output
 
 
+CHECK_PEAK = (
+    "import resource, sys\nfrom spinup_cli.cli import main\n"
+    "try:\n    main(['check', sys.argv[1]])\nexcept SystemExit as exit:\n"
+    "    assert not exit.code, exit\n"
+    "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)"
+)
+
+
+def check_with_peak(config):
+    """`spinup check` in a fresh interpreter: its output and peak memory [MiB]."""
+    done = subprocess.run(
+        [sys.executable, "-c", CHECK_PEAK, str(config)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=True,
+    )
+    return done.stdout, int(done.stdout.splitlines()[-1])
+
+
 def test_check_sizes_a_huge_grid_without_memory(tmp_path):
-    """10^18 points: its size, a run time and an output size, in bounded memory."""
-    config = tmp_path / "huge.toml"
-    config.write_text(
+    """10^18 points: its size, a run time and an output size, in the memory of one point."""
+    huge = tmp_path / "huge.toml"
+    huge.write_text(
         "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 1000000 }\n"
         "touchdown_speed = { start = 50.0, stop = 100.0, num = 1000000 }\n"
         "sink_rate = { start = 0.0, stop = 3.0, num = 1000000 }\n"
     )
-    code = (
-        "import resource, sys\nfrom spinup_cli.cli import main\n"
-        f"try:\n    main(['check', {str(config)!r}])\nexcept SystemExit as exit:\n"
-        "    assert not exit.code, exit\n"
-        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)"
-    )
-    done = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True
-    )
-    lines = done.stdout.splitlines()
-    assert "[grid] 1000000000000000000 points" in done.stdout
-    assert "[cost] run time: " in done.stdout
-    assert "[cost] output: at most " in done.stdout and " TB " in done.stdout
-    assert int(lines[-1]) < 400, lines[-1]  # MiB at its peak, axes of a million values included
+    one = tmp_path / "one.toml"
+    one.write_text("[sweep]\nslip_ratio = 1.0\n")
+    _, baseline = check_with_peak(one)
+    text, peak = check_with_peak(huge)
+    assert "[grid] 1000000000000000000 points" in text
+    assert "[cost] run time: " in text
+    assert "[cost] output: at most " in text and " TB " in text
+    # Axes of a million values each cost tens of MiB here at most; a grid
+    # held in memory would not fit in the machine.
+    assert peak - baseline < 150, (peak, baseline)
 
 
 def test_check_warns_when_the_tire_would_bottom_on_its_rim(tmp_path):

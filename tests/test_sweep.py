@@ -479,11 +479,18 @@ def test_memory_does_not_grow_with_the_grid(write_config, tmp_path):
         "sink_rate = { start = 0.0, stop = 3.0, num = 1000000 }\n"
     )
     proc = spinup("sweep", config, "--output", tmp_path / "huge.parquet", stderr=subprocess.PIPE)
-    time.sleep(5)
-    peak = int(re.search(r"VmHWM:\s+(\d+) kB", Path(f"/proc/{proc.pid}/status").read_text())[1])
+
+    def peak():
+        status = Path(f"/proc/{proc.pid}/status").read_text()
+        return int(re.search(r"VmHWM:\s+(\d+) kB", status)[1])  # kB
+
+    time.sleep(3)
+    early = peak()
+    time.sleep(3)
+    late = peak()
     took, _ = stopped_within(proc, signal.SIGINT, settle=0)
     assert proc.returncode == 130 and took < 1.5, took
-    assert peak < 400_000, f"{peak} kB"  # it grew by 250 MB/s before any landing
+    assert late < 600_000 and late - early < 50_000, (early, late)  # it grew by 250 MB/s
 
 
 def test_quiet_still_says_that_points_failed(write_config, tmp_path):

@@ -209,7 +209,9 @@ class Checkpoints:
         self.manifest = self.folder / "manifest.json"
 
     def exists(self):
-        return self.folder.exists()
+        """Whether an unfinished sweep is here (a folder without a manifest or a
+        chunk, as a kill between its creation and the manifest leaves, is not)."""
+        return self.folder.is_dir() and (self.manifest.exists() or bool(self._files()))
 
     def read_manifest(self):
         return json.loads(self.manifest.read_text())
