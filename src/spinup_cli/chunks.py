@@ -169,9 +169,9 @@ class LocalProcesses:
     beside ``workers - 1`` worker processes.
 
     The backend interface, shared with :class:`spinup_cli.cluster.DaskCluster`:
-    ``open()`` (raises :class:`BackendUnavailable`), ``prepare(problem,
-    grid)`` (loads what this process needs before any chunk: here the
-    kernels; returns whether it had to compile them), ``solve(problem, grid,
+    ``open()`` (raises :class:`BackendUnavailable`), ``needs_compile()``
+    (whether ``prepare`` will compile), ``prepare(problem, grid)`` (loads what
+    this process needs before any chunk: here the kernels), ``solve(problem, grid,
     plan, chunks)`` yielding ``(chunk, columns)`` in completion order (raises
     :class:`ChunksLost`; ``chunks`` an iterable with ``len`` and ``points``,
     as :class:`PendingChunks`), and ``close()``. An interrupt
