@@ -367,3 +367,47 @@ def test_show_refuses_a_run_history(tmp_path):
     assert invoke("run", "configs/baseline.toml", "--output", history).exit_code == 0
     result = invoke("show", history)
     assert result.exit_code == 2 and "not a sweep file" in result.output
+
+
+def test_set_overrides_a_key_on_run_and_check(tmp_path):
+    set_file = tmp_path / "set.toml"
+    set_file.write_text("[landing]\nsink_rate = 1.0\n[aircraft]\nmass = 250000.0\n")
+    by_file = json.loads(invoke("run", set_file, "--json").output)
+    by_set = invoke(
+        "run",
+        "configs/baseline.toml",
+        "--set",
+        "landing.sink_rate=1.0",
+        "--set",
+        "aircraft.mass=250000",  # a whole number is a mass too, as in a file
+        "--json",
+    )
+    assert by_set.exit_code == 0, by_set.output
+    assert json.loads(by_set.output) == by_file
+    checked = invoke("check", "configs/baseline.toml", "--set", "model.vertical_load=static")
+    assert checked.exit_code == 0 and 'vertical_load = "static"' in checked.output
+    quoted = invoke("check", "configs/table3.toml", "--set", "sweep.slip_ratio=[0.0, 0.5]")
+    assert "[grid] 14 points (2 slip_ratio x 7 touchdown_speed x 1 sink_rate)" in quoted.output
+    assert "  slip_ratio [-]: 2 values, 0 to 0.5" in quoted.output
+
+
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ("aircraft.mas=1.0", "--set aircraft.mas=1.0: unknown key in [aircraft]; did you mean"),
+        ("aircraft.mass=-1.0", "--set aircraft.mass=-1.0: Input should be greater than 0"),
+        ("model.vertical_load=wet", "--set model.vertical_load=wet: Input should be"),
+        ("mass=1.0", "give TABLE.KEY=VALUE"),
+        ("aircraft.mass", "give TABLE.KEY=VALUE"),
+        ("aircraft.mass=1 2", "the value is not TOML"),
+        ("tyre.radius=0.6", "did you mean 'tire'"),
+    ],
+)
+@pytest.mark.parametrize("command", ["run", "check", "sweep"])
+def test_a_bad_set_exits_2_naming_it(tmp_path, override, message, command):
+    out = tmp_path / "out.parquet"
+    extra = ["--output", out] if command == "sweep" else []
+    result = invoke(command, "configs/table3.toml", "--set", override, *extra)
+    assert result.exit_code == 2, result.output
+    assert message in result.output
+    assert list(tmp_path.iterdir()) == []

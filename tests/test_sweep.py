@@ -570,3 +570,28 @@ def test_a_cold_cache_says_it_compiles_and_keeps_it_out_of_the_rate(write_config
     wall, compiling, rate = float(summary[1]), float(summary[2]), float(summary[3])
     assert compiling > 0.5 * wall  # the compile is most of this run...
     assert rate > 5 * 45 / wall  # ...and not in its rate
+
+
+def test_set_is_part_of_the_sweep_and_its_resume(write_config, tmp_path):
+    config = write_config(RESUMABLE)
+    out = tmp_path / "s.parquet"
+    partial = tmp_path / "s.parquet.partial"
+    heavier = ["--set", "aircraft.mass=300000.0"]
+    proc = spinup("sweep", config, "--output", out, "--quiet", *heavier)
+    wait_for_chunks(partial, 5, proc)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    # The same file without the --set, or with another value, is another config.
+    for other in ([], ["--set", "aircraft.mass=290000.0"]):
+        refused = invoke("sweep", config, "--output", out, "--resume", *other)
+        assert refused.exit_code == 2 and "different config" in refused.output
+    resumed = invoke("sweep", config, "--output", out, "--resume", "--quiet", *heavier)
+    assert resumed.exit_code == 0, resumed.output
+    meta = read_metadata(out)
+    assert json.loads(meta["overrides"]) == ["aircraft.mass=300000.0"]
+    assert json.loads(meta["resolved"])["aircraft"]["mass"] == 300000.0
+    by_file = write_config(RESUMABLE + "[aircraft]\nmass = 300000.0\n", "heavy.toml")
+    direct = tmp_path / "direct.parquet"
+    assert invoke("sweep", by_file, "--output", direct, "--quiet").exit_code == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(direct))
+    assert meta["config_hash"] == read_metadata(direct)["config_hash"]

@@ -40,11 +40,11 @@ class BadInput(click.ClickException):
         return self.message
 
 
-def _load(path):
+def _load(path, overrides=()):
     from .config import ConfigError, load_config
 
     try:
-        return load_config(path)
+        return load_config(path, overrides)
     except ConfigError as exc:
         raise BadInput(str(exc)) from None
 
@@ -92,6 +92,14 @@ def _writable_target(path, option, suffixes=None):
 CONFIG = click.argument(
     "config_path", metavar="CONFIG.toml", type=click.Path(dir_okay=False, path_type=Path)
 )
+SET = click.option(
+    "--set",
+    "overrides",
+    multiple=True,
+    metavar="KEY=VALUE",
+    help="Override a config key by its dotted name, the value as in TOML "
+    "(repeatable), e.g. --set aircraft.mass=250000.0 --set model.vertical_load=static.",
+)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -113,6 +121,7 @@ def _format_value(name, value):
 
 @main.command()
 @CONFIG
+@SET
 @click.option("--slip", type=float, help="Initial slip ratio s0 [-] (default: [landing]).")
 @click.option("--speed", type=float, help="Touchdown speed [m/s] (default: [landing]).")
 @click.option("--sink", type=float, help="Sink rate [m/s] (default: [landing]).")
@@ -122,11 +131,14 @@ def _format_value(name, value):
     type=click.Path(path_type=Path),
     help="Write the time history here (.parquet or .csv).",
 )
-def run(config_path, slip, speed, sink, as_json, output):
-    """Run one landing and print its summary."""
+def run(config_path, overrides, slip, speed, sink, as_json, output):
+    """Run one landing and print its summary.
+
+    Example: spinup run configs/baseline.toml --slip 0 --json
+    """
     from .config import check_axis_value
 
-    config = _load(config_path)
+    config = _load(config_path, overrides)
     for option, axis, value in (
         ("--slip", "slip_ratio", slip),
         ("--speed", "touchdown_speed", speed),
@@ -231,16 +243,23 @@ def _estimate_time(config, grid):
 
 @main.command()
 @CONFIG
+@SET
 @click.option("--points", default=5, show_default=True, help="Grid points to list.")
-def check(config_path, points):
-    """Validate a config; print its parameters, derived values, grid and its cost. Runs nothing."""
+def check(config_path, overrides, points):
+    """Validate a config; print its parameters, derived values, grid and its cost. Runs nothing.
+
+    Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
+    """
+    import numpy as np
+
+    from .config import axis_at
     from .grid import AXIS_NAMES, Grid
-    from .landing import output_columns
+    from .landing import COLUMN_UNITS, output_columns
     from .parameters import DERIVED_UNITS, derived_values, validity_warnings
     from .storage import row_bytes
 
-    config = _load(config_path)
-    click.echo(f"{config_path}: valid")
+    config = _load(config_path, overrides)
+    click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))
     for table, values in config.resolved().items():
         if table == "sweep":
             continue
@@ -256,6 +275,11 @@ def check(config_path, points):
     grid = Grid.from_config(config)
     shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, AXIS_NAMES, strict=True))
     click.echo(f"[grid] {grid.size} points ({shape})")
+    for name, count in zip(AXIS_NAMES, grid.shape, strict=True):
+        ends = axis_at(getattr(grid, name), np.array([0, count - 1]))
+        unit = COLUMN_UNITS[name]
+        span = f"{ends[0]:g}" if count == 1 else f"{ends[0]:g} to {ends[1]:g}"
+        click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
     slip, speed, sink = grid.points(0, points)
     for i in range(len(slip)):
         click.echo(
@@ -320,14 +344,18 @@ def _backend(workers, scheduler, scheduler_file):
 @click.option("--resume", is_flag=True, help="Continue an interrupted sweep of the same config.")
 @click.option("--force", is_flag=True, help="Replace an existing output and its checkpoints.")
 @click.option("--quiet", is_flag=True, help="No progress on stderr.")
-def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force, quiet):
+@SET
+def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force, quiet, overrides):
     """Run every point of the config's grid into one Parquet file.
 
     Locally over --workers processes, or on a Dask cluster with --scheduler
-    or --scheduler-file; the file is the same to the bit either way.
+    or --scheduler-file; the file is the same to the bit either way. The
+    config with any --set is what the file's metadata and --resume see.
+
+    Example: spinup sweep configs/table3.toml --output t3.parquet --workers 2
     """
     backend = _backend(workers, scheduler, scheduler_file)
-    config = _load(config_path)
+    config = _load(config_path, overrides)
     if config.sweep is None:
         raise BadInput(f"{config_path}: [sweep] is missing; add it with the axes to sweep")
     if resume and force:
@@ -492,6 +520,8 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
 
     Every other axis is either fixed by the file, fixed by --where, or shown
     as one table per value (titled with it), up to 20 tables.
+
+    Example: spinup show results/table3.parquet --values spinup_time --format .4f
     """
     from .grid import AXIS_NAMES
 

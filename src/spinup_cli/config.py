@@ -303,6 +303,7 @@ class Config(_Table):
     output: Output = Output()
     _text: str | None = PrivateAttr(None)  # the TOML it was read from, if any
     _source: str | None = PrivateAttr(None)  # the file it was read from, if any
+    _overrides: tuple = PrivateAttr(())  # the --set KEY=VALUE applied over it
 
     @model_validator(mode="after")
     def _physically_possible(self):
@@ -336,6 +337,11 @@ class Config(_Table):
     def text(self):
         """The TOML text this config was read from (None if built in code)."""
         return self._text
+
+    @property
+    def overrides(self):
+        """The ``--set KEY=VALUE`` strings applied over :attr:`text`."""
+        return self._overrides
 
     @property
     def source(self):
@@ -401,7 +407,7 @@ def _unknown_key(table, key):
     )
 
 
-def _describe(error, text, source):
+def _describe(error, text, source, overrides=None):
     loc = [str(part) for part in error["loc"]]
     table, key = (loc[0], loc[1] if len(loc) > 1 else None) if loc else (None, None)
     message = error["msg"].removeprefix("Value error, ")
@@ -422,39 +428,86 @@ def _describe(error, text, source):
         else:  # a key of the table in error, or (at the top level) a table
             table, key = (table, first) if table else (first, None)
     name = ".".join(part for part in (table, key) if part)
+    if overrides and name in overrides:
+        return ConfigError(f"--set {name}={overrides[name]}", None, message)
     line = _find_line(text, table, key) if table else None
     if line is None and table and key:
         line = _find_line(text, table, None)
     return ConfigError(source, name, message, line)
 
 
-def parse_config(text, source="<config>"):
-    """Validate TOML text into a :class:`Config`; raise :class:`ConfigError`."""
+def parse_override(override):
+    """``KEY=VALUE`` of ``--set`` as ``(table, key, value)``; raise ConfigError.
+
+    KEY is a dotted name, its table first (``aircraft.mass``); VALUE is
+    written as in TOML (``250000.0``, ``"static"``, ``[0.0, 1.0]``), and a bare
+    word that is no TOML value is read as a string (``static``).
+    """
+    name, sep, raw = override.partition("=")
+    name = name.strip()
+    table, dot, key = name.partition(".")
+    if not sep or not dot or not table or not key:
+        raise ConfigError(
+            f"--set {override}", None, "give TABLE.KEY=VALUE, e.g. --set aircraft.mass=250000.0"
+        )
+    try:
+        value = tomllib.loads(f"value = {raw.strip()}")["value"]
+    except tomllib.TOMLDecodeError:
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_-]*", raw.strip()):
+            raise ConfigError(
+                f"--set {override}", None, "the value is not TOML (quote a string: '\"...\"')"
+            ) from None
+        value = raw.strip()
+    return table, key.strip('"'), value
+
+
+def apply_overrides(data, overrides):
+    """``data`` (parsed TOML) with each ``--set KEY=VALUE`` applied, and the
+    overridden names -> their values as given (for messages)."""
+    given = {}
+    for override in overrides:
+        table, key, value = parse_override(override)
+        section = data.setdefault(table, {})
+        if not isinstance(section, dict):
+            raise ConfigError(f"--set {override}", None, f"{table} is a value, not a table")
+        section[key] = value
+        given[f"{table}.{key}"] = override.partition("=")[2].strip()
+    return data, given
+
+
+def parse_config(text, source="<config>", overrides=()):
+    """Validate TOML text into a :class:`Config`; raise :class:`ConfigError`.
+
+    overrides: ``KEY=VALUE`` strings, as ``--set`` gives them, applied over
+    the text before validation: the config is the text with them.
+    """
     text = text.removeprefix("\ufeff")  # a byte-order mark, as some editors write
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(source, None, f"not valid TOML: {exc}") from None
+    data, given = apply_overrides(data, overrides)
     try:
         config = Config.model_validate(data)
     except ValidationError as exc:
-        raise _describe(exc.errors()[0], text, source) from None
-    config._text, config._source = text, str(source)
+        raise _describe(exc.errors()[0], text, source, given) from None
+    config._text, config._source, config._overrides = text, str(source), tuple(overrides)
     return config
 
 
-def load_config(path):
+def load_config(path, overrides=()):
     """Read and validate a TOML config file into a :class:`Config`.
 
+    overrides: ``KEY=VALUE`` strings applied over the file (``--set``).
     Raises :class:`ConfigError`. The file's text is kept (``config.text``):
-    a sweep writes it into its output's metadata.
+    a sweep writes it, and the overrides, into its output's metadata.
     """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(path, None, f"cannot read the config: {exc}") from None
-    return parse_config(text, str(path))
+    return parse_config(text, str(path), overrides)
 
 
 def as_config(config_or_path):

@@ -134,7 +134,8 @@ def row_bytes(columns):
 
 
 def file_metadata(config, config_text=None):
-    """Key-value metadata of a sweep file: config, resolved parameters, hash, version.
+    """Key-value metadata of a sweep file: config, its --set overrides, resolved
+    parameters, hash, version.
 
     config_text: the TOML it came from (default ``config.text``; empty if it
     was built in code, the resolved parameters say all).
@@ -143,6 +144,7 @@ def file_metadata(config, config_text=None):
 
     values = {
         "config": (config.text if config_text is None else config_text) or "",
+        "overrides": json.dumps(list(config.overrides)),
         "resolved": json.dumps(config.resolved(), sort_keys=True),
         "derived": json.dumps(derived_values(config), sort_keys=True),
         "derived_units": json.dumps(DERIVED_UNITS),
