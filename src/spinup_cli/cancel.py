@@ -9,6 +9,7 @@ where signals reach it; on an interrupt it sets the flag, and the kernel
 returns at its next step.
 """
 
+import queue
 import threading
 
 import numpy as np
@@ -69,3 +70,54 @@ def call_interruptibly(function, abort, *args):
     if "error" in outcome:
         raise outcome["error"]
     return outcome["value"]
+
+
+def iterate_interruptibly(items, abort, ahead=2):
+    """Yield the items of iterable ``items``, computed in one daemon thread.
+
+    The thread runs up to ``ahead`` items ahead of the consumer (which writes
+    one while the next computes); Ctrl-C and SIGTERM reach the main thread
+    meanwhile, as in :func:`call_interruptibly`. One thread for all the
+    items: a thread started for each would cost the kernel 10-15 % here (a
+    fresh thread lands on an idle, cold core of the VM each time).
+    From a thread other than the main one, a plain loop.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield from items
+        return
+    handed = queue.Queue(maxsize=ahead)
+
+    def hand(kind, value):
+        while not abort.is_set():
+            try:
+                handed.put((kind, value), timeout=POLL)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def produce():
+        try:
+            for item in items:
+                if not hand("item", item):
+                    return
+            hand("done", None)
+        except BaseException as exc:  # noqa: BLE001 - handed to the consumer
+            hand("error", exc)
+
+    thread = threading.Thread(target=produce, name="spinup-kernel", daemon=True)
+    thread.start()
+    try:
+        while True:
+            try:
+                kind, value = handed.get(timeout=POLL)
+            except queue.Empty:
+                continue
+            if kind == "done":
+                return
+            if kind == "error":
+                raise value
+            yield value
+    finally:
+        abort.set()  # an early exit (an interrupt, the consumer gone) stops the producer
+        thread.join(STOP_WAIT)

@@ -23,7 +23,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolE
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
-from .cancel import AbortFlag, call_interruptibly
+from .cancel import AbortFlag, iterate_interruptibly
 from .core.types import DEFAULT_WIDTH
 from .landing import kernels_cached, solve_points
 
@@ -211,8 +211,8 @@ class LocalProcesses:
         abort = AbortFlag()
         if self.in_process:
             # In a thread, so that Ctrl-C is handled while a chunk computes.
-            for chunk in chunks:
-                yield call_interruptibly(_solve_indexed, abort, chunk, problem, grid, plan, abort)
+            solved = (_solve_indexed(chunk, problem, grid, plan, abort) for chunk in chunks)
+            yield from iterate_interruptibly(solved, abort)
             return
         try:
             yield from self._fan_out(problem, grid, plan, chunks, abort)
