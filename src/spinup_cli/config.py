@@ -212,6 +212,10 @@ class AxisRange:
     def __iter__(self):
         return iter(self.at(np.arange(self.num)).tolist())
 
+    def extremes(self):
+        """``(smallest, largest)`` value, without computing the others."""
+        return min(self.start, self.stop), max(self.start, self.stop)
+
     def as_data(self):
         """Its values as a list, as a list axis gives them (the same grid, the
         same config hash), unless there are too many to write out."""

@@ -70,7 +70,8 @@ def validity_warnings(config):
     limit = bottoming_load(config)
     section = t.radius - r.radius
     static = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
-    sink = max(config.axis("sink_rate"))
+    sinks = config.axis("sink_rate")
+    sink = sinks.extremes()[1] if hasattr(sinks, "extremes") else max(sinks)
     if config.model.vertical_load == "gear":
         strut = gear.strut_force(0.0, sink, a.gear_stiffness, a.gear_damping)
         touchdown = gear.tire_load(strut, a.main_gear_wheels)

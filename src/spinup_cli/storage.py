@@ -209,6 +209,7 @@ class Checkpoints:
         self.output = Path(output)
         self.folder = self.output.with_name(self.output.name + ".partial")
         self.manifest = self.folder / "manifest.json"
+        self._paths = {}  # chunk -> its file, as found or written by this process
 
     def exists(self):
         """Whether an unfinished sweep is here (a folder without a manifest or a
@@ -229,12 +230,13 @@ class Checkpoints:
         return self.folder / "output.parquet.tmp"
 
     def _files(self):
-        """chunk -> its checkpoint file, for every file named as one."""
+        """chunk -> its checkpoint file, for every file named as one (a listing)."""
         found = {}
         for path in self.folder.glob("chunk-*.parquet"):
             match = self.NAME.fullmatch(path.name)
             if match:
                 found[int(match.group(1))] = path
+        self._paths = dict(found)
         return found
 
     def done(self):
@@ -257,6 +259,7 @@ class Checkpoints:
             except (DamagedCheckpoint, OSError, pa.ArrowException) as exc:
                 damaged.append((chunk, f"{path.name}: {exc}"))
                 path.unlink(missing_ok=True)
+                self._paths.pop(chunk, None)
         return good, damaged
 
     def write_chunk(self, chunk, table):
@@ -264,11 +267,16 @@ class Checkpoints:
         pq.write_table(table, buffer)
         data = buffer.getvalue()
         digest = hashlib.sha256(data).hexdigest()[:16]
-        with atomic_path(self.folder / f"chunk-{chunk:08d}-{digest}.parquet") as tmp:
+        path = self.folder / f"chunk-{chunk:08d}-{digest}.parquet"
+        with atomic_path(path) as tmp:
             tmp.write_bytes(data)
+        self._paths[chunk] = path
 
     def read_chunk(self, chunk, table_schema):
-        return self._read(self._files()[chunk], table_schema)
+        # Known without a listing of the folder: one per chunk read back would
+        # cost a large sweep's resume time quadratic in its chunks.
+        path = self._paths.get(chunk) or self._files()[chunk]
+        return self._read(path, table_schema)
 
     @staticmethod
     def _read(path, table_schema=None):
@@ -285,6 +293,7 @@ class Checkpoints:
 
         Anything else someone put there is left, with the folder.
         """
+        self._paths = {}
         if not self.folder.is_dir():
             return
         for path in self.folder.iterdir():
