@@ -22,6 +22,9 @@ $(STAMP): pyproject.toml
 run: $(STAMP) results/table3.parquet
 	$(BIN)/spinup run configs/baseline.toml
 	$(BIN)/spinup show results/table3.parquet
+	@echo
+	@echo "Next: results/REPORT.md (these numbers beside the paper's), docs/model.md (the model),"
+	@echo "docs/configuration.md (every config key), '$(BIN)/spinup --help' (the commands)."
 
 ## test: lint and the test suite
 test: $(STAMP) lint

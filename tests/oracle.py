@@ -1,4 +1,4 @@
-"""An independent solution of MODEL.md's landing, for the tests only.
+"""An independent solution of docs/model.md's landing, for the tests only.
 
 Written from the equations, not from spinup_cli's code, and integrated with
 scipy's DOP853. Shares no function with the package under test.
@@ -38,7 +38,7 @@ def static_radius(p=B747):
 
 
 def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747):
-    """The landing as scipy takes it: ``(rhs, contact, y0)``, from MODEL.md."""
+    """The landing as scipy takes it: ``(rhs, contact, y0)``, from docs/model.md."""
     I = inertia(p)
     r_static = static_radius(p)
 

@@ -573,6 +573,85 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
             click.echo()
 
 
+def _read_history(path):
+    """A `spinup run --output` history (Parquet or CSV) as a DataFrame, or None."""
+    import pandas as pd
+
+    from .landing import HISTORY_UNITS
+
+    try:
+        if path.suffix.lower() == ".csv":
+            frame = pd.read_csv(path)
+        else:
+            frame = pd.read_parquet(path)
+    except Exception:  # noqa: BLE001 - not a history; the caller says what it is not
+        return None
+    return frame if set(HISTORY_UNITS) <= set(frame.columns) else None
+
+
+@main.command()
+@click.argument(
+    "data_path", metavar="FILE", type=click.Path(exists=True, dir_okay=False, path_type=Path)
+)
+@click.option(
+    "--output",
+    required=True,
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="The figure: .png, .svg or .pdf.",
+)
+@click.option("--value", default="wear", show_default=True, help="Column of a sweep to plot.")
+@click.option(
+    "--where",
+    "conditions",
+    multiple=True,
+    metavar="AXIS=VALUE",
+    help="Keep only the points of a sweep where AXIS has VALUE (repeatable).",
+)
+def plot(data_path, output, value, conditions):
+    """A quick-look figure of a sweep file or a `spinup run` history.
+
+    A sweep: one varying axis as lines, two as a heatmap, three as heatmaps
+    side by side over the slowest (up to 12; else --where). A history: the
+    paper's Figs. 6-8, loads, slip and friction, wheel speed against time.
+    Needs matplotlib: pip install 'spinup-cli[figures]'.
+
+    Example: spinup plot results/table3.parquet --output table3.png
+    """
+    from .grid import AXIS_NAMES
+
+    output = _writable_target(output, "--output", (".png", ".svg", ".pdf"))
+    try:
+        from . import plots
+    except ImportError:
+        raise BadInput("spinup plot needs matplotlib: pip install 'spinup-cli[figures]'") from None
+    history = _read_history(data_path)
+    if history is not None:
+        from .landing import HISTORY_UNITS
+
+        if conditions or ctx_option_given("value"):
+            raise BadInput("--value and --where are for sweep files; a history is plotted whole")
+        plots.save(plots.history_figure(history, HISTORY_UNITS), output)
+        return
+    frame, units = _read_sweep(data_path)
+    axes = [a for a in AXIS_NAMES if a in frame.columns]
+    if value not in frame.columns or value in axes:
+        numeric = [c for c in frame.columns if c not in axes and frame[c].dtype.kind in "fiu"]
+        raise BadInput(f"--value {value}: not a result column; have {', '.join(numeric)}")
+    if frame[value].dtype.kind not in "fiub":
+        raise BadInput(f"--value {value}: not a number column")
+    frame, fixed = _where(frame, axes, conditions)
+    varying = [a for a in axes if a not in fixed and frame[a].nunique() > 1]
+    fixed.update({a: frame[a].iloc[0] for a in axes if a not in fixed and a not in varying})
+    if not varying:
+        raise BadInput(f"{data_path}: no axis varies here; one point is shown by spinup show")
+    if len(varying) == 3 and frame[varying[0]].nunique() > plots.MAX_FACETS:
+        raise BadInput(
+            f"{data_path}: {frame[varying[0]].nunique()} values of {varying[0]}; choose fewer "
+            f"with --where {varying[0]}=VALUE"
+        )
+    plots.save(plots.sweep_figure(frame, value, varying, fixed, units), output)
+
+
 _python_format_warning = warnings.formatwarning
 
 

@@ -22,7 +22,7 @@ from .physics.wear import WEAR_SLIP_MODES
 
 
 def derived_values(config):
-    """Values MODEL.md derives from the parameters, keyed by name.
+    """Values docs/model.md derives from the parameters, keyed by name.
 
     static_load [N], static_rolling_radius [m], wheel_inertia [kg m^2],
     zero_slip_wheel_speed [rad/s] at the [landing] touchdown speed,

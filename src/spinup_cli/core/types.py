@@ -11,7 +11,7 @@ from typing import NamedTuple
 #: `make bench` measures the choice. Chunks of a sweep are multiples of it.
 DEFAULT_WIDTH = 64
 
-# Model switches of MODEL.md, as the integers the kernels branch on.
+# Model switches of docs/model.md, as the integers the kernels branch on.
 LOAD_GEAR, LOAD_STATIC = 0, 1
 RADIUS_DYNAMIC, RADIUS_STATIC = 0, 1
 METHOD_ADAPTIVE, METHOD_FIXED = 0, 1

@@ -8,7 +8,7 @@ from ..config import parse_config
 from ..orchestration import sweep
 from .reference import TABLE3_SLIPS, TABLE3_SPEEDS, TABLE3_WEAR
 
-#: MODEL.md's switches and the values the report compares.
+#: the model switches of docs/model.md and the values the report compares.
 SWITCHES = {
     "vertical_load": ("gear", "static"),
     "rolling_radius": ("dynamic", "static"),

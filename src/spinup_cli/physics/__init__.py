@@ -1,4 +1,4 @@
-"""The landing model of MODEL.md as plain, unit-free scalar formulas.
+"""The landing model of docs/model.md as plain, unit-free scalar formulas.
 
 One module per physics area (pvlib's layout). The functions use only the
 ``math`` module and scalar arithmetic, so that the same source serves twice:

@@ -1,4 +1,4 @@
-"""Lumped LuGre tire friction (MODEL.md eqs. 11, 13-15)."""
+"""Lumped LuGre tire friction (docs/model.md eqs. 11, 13-15)."""
 
 import math
 
@@ -29,7 +29,7 @@ def friction_coefficient(bristle, bristle_rate_, slip_vel, sigma0, sigma1, sigma
 
     sigma0 [1/m], sigma1 [s/m], sigma2 [s/m]; limit: the friction limit of the
     model switch ``friction_limit`` (``math.inf`` for "none"). The paper's μ
-    "saturated at a maximum value of 1.0" (MODEL.md, item 5).
+    "saturated at a maximum value of 1.0" (docs/model.md, item 5).
     """
     mu = sigma0 * bristle + sigma1 * bristle_rate_ + sigma2 * slip_vel
     if mu > limit:

@@ -1,4 +1,4 @@
-"""Main-gear strut dynamics and the vertical load on one tire (MODEL.md eqs. 1-2)."""
+"""Main-gear strut dynamics and the vertical load on one tire (docs/model.md eqs. 1-2)."""
 
 
 def strut_force(compression, compression_rate, stiffness, damping):
@@ -20,7 +20,7 @@ def strut_acceleration(strut, mass, gravity):
 def tire_load(strut, wheels):
     """Vertical load on one tire, eq. 2, ``F_R = (c ż + k z) / n`` [N].
 
-    A tire cannot pull the runway up, so the load is clamped at zero (MODEL.md).
+    A tire cannot pull the runway up, so the load is clamped at zero (docs/model.md).
     strut: the strut force [N]; wheels: the number of main-gear wheels [-].
     """
     load = strut * (1.0 / wheels)

@@ -1,4 +1,4 @@
-"""Tire deflection, rolling radius and slip (MODEL.md eqs. 3-8, 10, 12)."""
+"""Tire deflection, rolling radius and slip (docs/model.md eqs. 3-8, 10, 12)."""
 
 
 def rolling_radius(load, radius, vertical_stiffness):
@@ -25,7 +25,7 @@ def slip_ratio(slip_vel, speed):
 
 
 def initial_wheel_speed(initial_slip, speed, static_radius):
-    """``ω(0) = (1 - s0) v / r_e,static`` [rad/s] (MODEL.md).
+    """``ω(0) = (1 - s0) v / r_e,static`` [rad/s] (docs/model.md).
 
     initial_slip s0 [-], speed [m/s], static_radius [m]. Works on scalars and
     numpy arrays alike.

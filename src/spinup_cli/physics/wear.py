@@ -1,4 +1,4 @@
-"""Archard wear of the skid (MODEL.md eqs. 23-26)."""
+"""Archard wear of the skid (docs/model.md eqs. 23-26)."""
 
 #: The integrand of the model switch ``wear_slip``: F_R |λ|, F_R λ, F_R max(λ, 0).
 WEAR_SLIP_MODES = ("abs", "signed", "positive")

@@ -1,4 +1,4 @@
-"""Wheel inertia and spin-up (MODEL.md eqs. 16-22)."""
+"""Wheel inertia and spin-up (docs/model.md eqs. 16-22)."""
 
 
 def wheel_inertia(tire_mass, tire_radius, rim_mass, rim_radius):

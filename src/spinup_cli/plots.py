@@ -1,0 +1,94 @@
+"""Quick-look figures of output files (``spinup plot``), with matplotlib.
+
+A sweep with one varying axis as lines, two as a heatmap, three as a row of
+heatmaps over the third; a ``spinup run`` history as the time plots of the
+paper's Figs. 6-8. Axis labels carry the units the file records. matplotlib
+is an optional extra: this module is imported only by ``spinup plot``.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+MAX_FACETS = 12  # panels over a third axis before --where is asked for
+FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
+
+
+def label(name, units):
+    unit = units.get(name, "-")
+    return name if unit == "-" else f"{name} [{unit}]"
+
+
+def _titled(fixed, units):
+    parts = [
+        f"{a} = {v:g}" + ("" if units.get(a, "-") == "-" else f" {units[a]}")
+        for a, v in fixed.items()
+    ]
+    return ", ".join(parts)
+
+
+def sweep_figure(frame, value, varying, fixed, units):
+    """A figure of column ``value`` over the ``varying`` axes (1 to 3, slowest first)."""
+    title = label(value, units) + (f" at {_titled(fixed, units)}" if fixed else "")
+    if len(varying) == 1:
+        (axis,) = varying
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ordered = frame.sort_values(axis)
+        ax.plot(ordered[axis], ordered[value], marker="o", ms=3)
+        ax.set_xlabel(label(axis, units))
+        ax.set_ylabel(label(value, units))
+        ax.grid(alpha=0.3)
+        ax.set_title(title)
+        return fig
+    rows, columns = varying[-2], varying[-1]
+    panels = [((), frame)] if len(varying) == 2 else list(frame.groupby(varying[0], sort=True))
+    fig, axes = plt.subplots(
+        1, len(panels), figsize=(5.5 * len(panels), 4.2), squeeze=False, sharey=True
+    )
+    values = frame[value].to_numpy(dtype=float)
+    low, high = np.nanmin(values), np.nanmax(values)
+    for ax, (key, part) in zip(axes[0], panels, strict=True):
+        grid = part.pivot_table(index=rows, columns=columns, values=value, aggfunc="first")
+        mesh = ax.pcolormesh(
+            grid.columns.to_numpy(),
+            grid.index.to_numpy(),
+            grid.to_numpy(),
+            shading="nearest",
+            vmin=low,
+            vmax=high,
+        )
+        ax.set_xlabel(label(columns, units))
+        if len(varying) == 3:
+            ax.set_title(_titled({varying[0]: key}, units))
+    axes[0][0].set_ylabel(label(rows, units))
+    fig.colorbar(mesh, ax=axes[0].tolist(), label=label(value, units))
+    fig.suptitle(title)
+    return fig
+
+
+HISTORY_PANELS = (  # columns, the y label: Figs. 6, 7 and 8
+    (("vertical_load", "friction_force"), "load [N]"),
+    (("slip_ratio", "friction_coefficient"), "[-]"),
+    (("wheel_speed",), "wheel speed [rad/s]"),
+)
+
+
+def history_figure(frame, units):
+    """A landing's time history in three panels, as the paper's Figs. 6-8."""
+    fig, axes = plt.subplots(len(HISTORY_PANELS), 1, figsize=(6.5, 7.5), sharex=True)
+    for ax, (columns, ylabel) in zip(axes, HISTORY_PANELS, strict=True):
+        for column in columns:
+            ax.plot(frame["time"], frame[column], label=label(column, units))
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    axes[-1].set_xlabel(label("time", units))
+    axes[0].set_title("A landing from touchdown (as the paper's Figs. 6-8)")
+    return fig
+
+
+def save(fig, path):
+    fig.savefig(path, format=FORMATS[path.suffix.lower()], dpi=120, bbox_inches="tight")
+    plt.close(fig)
