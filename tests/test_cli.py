@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -411,3 +412,15 @@ def test_a_bad_set_exits_2_naming_it(tmp_path, override, message, command):
     assert result.exit_code == 2, result.output
     assert message in result.output
     assert list(tmp_path.iterdir()) == []
+
+
+def test_check_gives_slow_landings_a_budget_and_says_so(tmp_path):
+    config = tmp_path / "slow.toml"
+    config.write_text(
+        "[solver]\nduration = 50000.0\nmax_steps = 100000000\n[sweep]\nslip_ratio = [0.0, 1.0]\n"
+    )
+    begun = time.monotonic()
+    result = invoke("check", config)
+    assert result.exit_code == 0
+    assert time.monotonic() - begun < 10  # each of its landings takes a minute
+    assert "[cost] run time: at least " in result.output and "took more than 2 s" in result.output

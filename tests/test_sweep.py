@@ -595,3 +595,31 @@ def test_set_is_part_of_the_sweep_and_its_resume(write_config, tmp_path):
     assert invoke("sweep", by_file, "--output", direct, "--quiet").exit_code == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(direct))
     assert meta["config_hash"] == read_metadata(direct)["config_hash"]
+
+
+def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
+    write_config, tmp_path, monkeypatch
+):
+    from spinup_cli import orchestration
+
+    config = write_config(SMALL)
+    out = tmp_path / "r.parquet"
+
+    class RenameRefused:
+        # os for the orchestration alone: the checkpoints are still written.
+        def __getattr__(self, name):
+            return getattr(os, name)
+
+        @staticmethod
+        def replace(source, target):
+            raise OSError(errno.EACCES, os.strerror(errno.EACCES), str(target))
+
+    monkeypatch.setattr(orchestration, "os", RenameRefused())
+    result = invoke("sweep", config, "--output", out, "--quiet")
+    assert result.exit_code == 3 and result.output.count("\n") == 1, result.output
+    assert "writing failed" in result.output and "1 of 1 chunks" in result.output
+    monkeypatch.undo()
+    resumed = invoke("sweep", config, "--output", out, "--resume")
+    assert resumed.exit_code == 0
+    assert "every chunk from its checkpoint" in resumed.output
+    assert out.read_bytes() == clean_bytes(config, tmp_path)

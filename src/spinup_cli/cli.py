@@ -16,6 +16,7 @@ import math
 import os
 import signal
 import sys
+import threading
 import time
 import warnings
 from contextlib import contextmanager
@@ -211,13 +212,15 @@ def _size(nbytes):
 
 
 SAMPLE_LANDINGS = 64  # landings check times to estimate a sweep's run time
+ESTIMATE_BUDGET = 2.0  # s those landings may take before check stops them
 
 
 def _estimate_time(config, grid):
     """A sentence on how long the grid would run here, from landings timed now."""
     import numpy as np
 
-    from .chunks import IN_PROCESS_POINTS
+    from .cancel import AbortFlag, Interrupted, call_interruptibly
+    from .chunks import IN_PROCESS_POINTS, load_kernels
     from .core import aot
     from .landing import Problem, solve_points
 
@@ -229,14 +232,28 @@ def _estimate_time(config, grid):
     index = np.unique(np.array(spread, dtype=np.int64))
     problem = Problem.from_config(config)
     points = grid.points_at(index)
-    solve_points(problem, *(p[:1] for p in points))  # loads the kernel
-    begun = time.perf_counter()
-    solve_points(problem, *points)
-    each = (time.perf_counter() - begun) / len(index)
+    load_kernels(problem, grid)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
+    on = f"on {workers} worker{'s' if workers > 1 else ''}"
+    # The landings run in a thread (Ctrl-C is heard meanwhile), stopped by the
+    # abort flag once they have had their budget: check stays quick.
+    abort = AbortFlag()
+    timer = threading.Timer(ESTIMATE_BUDGET, abort.set)
+    begun = time.perf_counter()
+    timer.start()
+    try:
+        call_interruptibly(solve_points, abort, problem, *points, None, abort)
+    except Interrupted:
+        least = grid.size * ESTIMATE_BUDGET / len(index) / workers
+        return (
+            f"at least {_duration(least)} {on} ({len(index)} of its landings took more "
+            f"than {ESTIMATE_BUDGET:g} s; not timed further)"
+        )
+    finally:
+        timer.cancel()
+    each = (time.perf_counter() - begun) / len(index)
     return (
-        f"about {_duration(grid.size * each / workers)} on {workers} "
-        f"worker{'s' if workers > 1 else ''} ({each * 1e3:.3g} ms a landing, "
+        f"about {_duration(grid.size * each / workers)} {on} ({each * 1e3:.3g} ms a landing, "
         f"{len(index)} of its landings timed now)"
     )
 
@@ -287,7 +304,13 @@ def check(config_path, overrides, points):
         )
     if grid.size > points:
         click.echo(f"  ... {grid.size - points} more")
-    click.echo(f"[cost] run time: {_estimate_time(config, grid)}")
+    try:
+        with _interruptible():
+            estimate = _estimate_time(config, grid)
+    except KeyboardInterrupt:
+        _say("interrupted")
+        sys.exit(EXIT_INTERRUPTED)
+    click.echo(f"[cost] run time: {estimate}")
     size = grid.size * row_bytes(output_columns(config))
     click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
     for warning in validity_warnings(config):
@@ -419,10 +442,14 @@ def _report(report, quiet):
             if report.compile_time
             else ""
         )
+        speed = (
+            f"{report.rate:.0f} landings/s on {report.backend}"
+            if report.computed
+            else "every chunk from its checkpoint"
+        )
         line = (
             f"{report.points} points, {report.failures} failed{bottomed}, "
-            f"{report.wall_time:.1f} s{compiled}, {report.rate:.0f} landings/s on "
-            f"{report.backend} -> {report.output}"
+            f"{report.wall_time:.1f} s{compiled}, {speed} -> {report.output}"
         )
     if not quiet:
         _say(line)
