@@ -93,6 +93,13 @@ def _writable_target(path, option, suffixes=None):
 CONFIG = click.argument(
     "config_path", metavar="CONFIG.toml", type=click.Path(dir_okay=False, path_type=Path)
 )
+WHERE = click.option(
+    "--where",
+    "conditions",
+    multiple=True,
+    metavar="AXIS=VALUE",
+    help="Keep only the points of a sweep where AXIS has VALUE (repeatable).",
+)
 SET = click.option(
     "--set",
     "overrides",
@@ -533,14 +540,7 @@ def _where(frame, axes, conditions):
     default=None,
     help="Axis across the table (default: the other axis that varies).",
 )
-@click.option(
-    "--where",
-    "conditions",
-    multiple=True,
-    metavar="AXIS=VALUE",
-    help="Keep only the points where AXIS has VALUE (repeatable). A grid with more axes "
-    "varying than rows and columns is shown slice by slice.",
-)
+@WHERE
 @click.option("--format", "fmt", default=".0f", show_default=True, help="Number format.")
 def show(parquet_path, values, rows, columns_axis, conditions, fmt):
     """Print a sweep file as tables: one value, one axis down, one across.
@@ -627,13 +627,7 @@ def _read_history(path):
     help="The figure: .png, .svg or .pdf.",
 )
 @click.option("--value", default="wear", show_default=True, help="Column of a sweep to plot.")
-@click.option(
-    "--where",
-    "conditions",
-    multiple=True,
-    metavar="AXIS=VALUE",
-    help="Keep only the points of a sweep where AXIS has VALUE (repeatable).",
-)
+@WHERE
 def plot(data_path, output, value, conditions):
     """A quick-look figure of a sweep file or a `spinup run` history.
 
