@@ -332,7 +332,7 @@ def _backend(workers, scheduler, scheduler_file):
 
     ctx = click.get_current_context()
     from_env = ctx.get_parameter_source("scheduler") is ParameterSource.ENVIRONMENT
-    workers_given = ctx.get_parameter_source("workers") is ParameterSource.COMMANDLINE
+    workers_given = _given("workers")
     if scheduler and from_env and (scheduler_file or workers_given):
         scheduler = None  # DASK_SCHEDULER_ADDRESS yields to what the command line says
     if scheduler and scheduler_file:
@@ -395,7 +395,7 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     from .progress import meter
     from .storage import output_problem
 
-    option = "--output" if ctx_option_given("output") else f"{config_path}: output.path"
+    option = "--output" if _given("output") else f"{config_path}: output.path"
     problem = output_problem(output)
     if problem:
         raise BadInput(f"{option} {output}: {problem}")
@@ -429,7 +429,8 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
         sys.exit(EXIT_FAILED_POINTS)
 
 
-def ctx_option_given(name):
+def _given(name):
+    """Whether option ``name`` was given on the command line (not a default)."""
     from click.core import ParameterSource
 
     return click.get_current_context().get_parameter_source(name) is ParameterSource.COMMANDLINE
@@ -490,14 +491,6 @@ def _read_sweep(path):
     return table.to_pandas(), units
 
 
-def _with_unit(name, units, value=None):
-    unit = units.get(name, "-")
-    unit = "" if unit == "-" else f" {unit}"
-    if value is None:
-        return f"{name} [{unit.strip()}]" if unit else name
-    return f"{name} = {value:g}{unit}"
-
-
 def _where(frame, axes, conditions):
     """Rows where each ``AXIS=VALUE`` of ``conditions`` holds; BadInput otherwise."""
     import numpy as np
@@ -551,6 +544,7 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
     Example: spinup show results/table3.parquet --values spinup_time --format .4f
     """
     from .grid import AXIS_NAMES
+    from .storage import label
 
     frame, units = _read_sweep(parquet_path)
     axes = [a for a in AXIS_NAMES if a in frame.columns]
@@ -588,11 +582,11 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
             f"{parquet_path}: {len(groups)} slices of {listed}; choose some with "
             f"--where {sliced[0]}=VALUE"
         )
-    title = f"{_with_unit(values, units)} by {rows} (rows) and {columns_axis} (columns)"
+    title = f"{label(values, units)} by {rows} (rows) and {columns_axis} (columns)"
     for key, part in groups:
         key = key if isinstance(key, tuple) else (key,)
         at = {**fixed, **dict(zip(sliced, key, strict=True))}
-        where = ", ".join(_with_unit(a, units, at[a]) for a in axes if a in at)
+        where = ", ".join(label(a, units, at[a]) for a in axes if a in at)
         click.echo(f"{title}{', at ' + where if where else ''}")
         table = part.pivot_table(index=rows, columns=columns_axis, values=values, aggfunc="first")
         click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
@@ -649,7 +643,7 @@ def plot(data_path, output, value, conditions):
     if history is not None:
         from .landing import HISTORY_UNITS
 
-        if conditions or ctx_option_given("value"):
+        if conditions or _given("value"):
             raise BadInput("--value and --where are for sweep files; a history is plotted whole")
         plots.save(plots.history_figure(history, HISTORY_UNITS), output)
         return

@@ -212,16 +212,19 @@ class AxisRange:
     def __iter__(self):
         return iter(self.at(np.arange(self.num)).tolist())
 
-    def extremes(self):
-        """``(smallest, largest)`` value, without computing the others."""
-        return min(self.start, self.stop), max(self.start, self.stop)
-
     def as_data(self):
         """Its values as a list, as a list axis gives them (the same grid, the
         same config hash), unless there are too many to write out."""
         if self.num <= LISTED_VALUES:
             return list(self)
         return {"start": self.start, "stop": self.stop, "num": self.num}
+
+
+def axis_extremes(values):
+    """``(smallest, largest)`` of an axis, without computing a range's values."""
+    if isinstance(values, AxisRange):
+        return min(values.start, values.stop), max(values.start, values.stop)
+    return min(values), max(values)
 
 
 def axis_at(values, index):

@@ -227,16 +227,18 @@ def sweep_to_file(config, output, resume=False, force=False, progress=None, back
     except OSError as exc:
         _remove_folders(made)
         raise SweepError(f"cannot lock {lock.path}: {exc.strerror or exc}") from None
+    refused = False
     try:
         return _sweep_locked(
             config, output, resume, force, progress or Silent(), backend, log or _stderr, started
         )
     except SweepError:
-        lock.release()
-        _remove_folders(made)
+        refused = True
         raise
     finally:
         lock.release()
+        if refused:  # nothing written: the folders made for it go too
+            _remove_folders(made)
 
 
 def _remove_folders(made):

@@ -7,6 +7,7 @@ Importing this module does not import numba.
 
 import math
 
+from .config import axis_extremes
 from .core.types import (
     LOAD_GEAR,
     LOAD_STATIC,
@@ -70,8 +71,7 @@ def validity_warnings(config):
     limit = bottoming_load(config)
     section = t.radius - r.radius
     static = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
-    sinks = config.axis("sink_rate")
-    sink = sinks.extremes()[1] if hasattr(sinks, "extremes") else max(sinks)
+    sink = axis_extremes(config.axis("sink_rate"))[1]
     if config.model.vertical_load == "gear":
         strut = gear.strut_force(0.0, sink, a.gear_stiffness, a.gear_damping)
         touchdown = gear.tire_load(strut, a.main_gear_wheels)

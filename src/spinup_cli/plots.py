@@ -12,21 +12,14 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .storage import label  # noqa: E402
+
 MAX_FACETS = 12  # panels over a third axis before --where is asked for
 FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
 
 
-def label(name, units):
-    unit = units.get(name, "-")
-    return name if unit == "-" else f"{name} [{unit}]"
-
-
 def _titled(fixed, units):
-    parts = [
-        f"{a} = {v:g}" + ("" if units.get(a, "-") == "-" else f" {units[a]}")
-        for a, v in fixed.items()
-    ]
-    return ", ".join(parts)
+    return ", ".join(label(axis, units, value) for axis, value in fixed.items())
 
 
 def sweep_figure(frame, value, varying, fixed, units):

@@ -28,7 +28,6 @@ class PlainLines:
 
     def __init__(self, total, stream, interval=10.0):
         self.total, self.stream, self.interval = total, stream, interval
-        self.done = self.initial = 0
         self.start(0)
 
     def start(self, done):

@@ -130,7 +130,9 @@ def schema(columns):
 
 def row_bytes(columns):
     """Uncompressed bytes per row of these columns: a bound for the file's size."""
-    return sum(1 if n in BOOL_COLUMNS else 8 + (4 if n in STRING_COLUMNS else 0) for n in columns)
+    # A value of 8 bytes, a bit of a boolean rounded up, a string its offset too.
+    per_type = {pa.bool_(): 1, pa.string(): 12}
+    return sum(per_type.get(_column_type(n), 8) for n in columns)
 
 
 def file_metadata(config, config_text=None):
@@ -153,6 +155,17 @@ def file_metadata(config, config_text=None):
         "units": json.dumps(COLUMN_UNITS),
     }
     return {META_PREFIX + k: v for k, v in values.items()}
+
+
+def label(name, units, value=None):
+    """``name [unit]``, or with a value ``name = value unit``, from a file's units.
+
+    units: column -> unit, as the file records them; "-" (no unit) is left out.
+    """
+    unit = units.get(name, "-")
+    if value is not None:
+        return f"{name} = {value:g}" + ("" if unit == "-" else f" {unit}")
+    return name if unit == "-" else f"{name} [{unit}]"
 
 
 def read_metadata(path):
