@@ -107,17 +107,23 @@ def iterate_interruptibly(items, abort, ahead=2):
 
     thread = threading.Thread(target=produce, name="spinup-kernel", daemon=True)
     thread.start()
+    finished = False
     try:
         while True:
             try:
                 kind, value = handed.get(timeout=POLL)
             except queue.Empty:
+                if not thread.is_alive() and handed.empty():
+                    # It stopped without a word: the flag was set from elsewhere.
+                    raise Interrupted from None
                 continue
             if kind == "done":
+                finished = True
                 return
             if kind == "error":
                 raise value
             yield value
     finally:
-        abort.set()  # an early exit (an interrupt, the consumer gone) stops the producer
+        if not finished:
+            abort.set()  # an early exit (an interrupt, the consumer gone) stops the producer
         thread.join(STOP_WAIT)
