@@ -77,8 +77,8 @@ def one_landing(problem):
 
 def batched(problem, grid, width):
     points = grid.points()
-    solve_points(problem, *[a[:8] for a in points], width=width)
-    return best_of(3, lambda: solve_points(problem, *points, width=width)) / grid.size
+    solve_points(problem, {name: a[:8] for name, a in points.items()}, width=width)
+    return best_of(3, lambda: solve_points(problem, points, width=width)) / grid.size
 
 
 KERNEL_CHILD = """
@@ -122,11 +122,11 @@ def _kernel_after_barrier(text, repeats):
     paper = parse_config(text)
     problem, grid = Problem.from_config(paper), Grid.from_config(paper)
     points = grid.points()
-    solve_points(problem, *[a[:8] for a in points])
+    solve_points(problem, {name: a[:8] for name, a in points.items()})
     _BARRIER["barrier"].wait()
     start = time.perf_counter()
     for _ in range(repeats):
-        solve_points(problem, *points)
+        solve_points(problem, points)
     return time.perf_counter() - start, repeats * grid.size
 
 

@@ -10,7 +10,6 @@ is one call into compiled code. This module only computes: it imports no
 Parquet, pandas or config code, so that each worker process stays small.
 """
 
-import dataclasses
 import functools
 import gc
 import math
@@ -26,6 +25,7 @@ from dataclasses import dataclass
 from .cancel import AbortFlag, iterate_interruptibly
 from .core.types import DEFAULT_WIDTH
 from .landing import kernels_cached, solve_points
+from .landing import load_kernels as load_kernels_for
 
 # Chunk sizes are whole batches of the kernel's lanes: at the paper's settings
 # all lanes finish together, so a chunk's last, partly filled batch would cost
@@ -107,8 +107,7 @@ def load_kernels(problem, grid):
     there (a landing would not let it go), and every worker then finds the
     kernels cached (a forked one has them already).
     """
-    instant = dataclasses.replace(problem, solver=problem.solver._replace(duration=0.0))
-    solve_points(instant, *grid.points(0, 1))
+    load_kernels_for(problem, grid.points(0, 1))
 
 
 def start_method():
@@ -153,7 +152,7 @@ def _solve_indexed(chunk, problem, grid, plan, abort=None):
 
 def solve_chunk(problem, grid, plan, chunk, abort=None):
     """The sweep columns of one chunk; ``abort`` (:class:`~.cancel.AbortFlag`) stops it."""
-    return solve_points(problem, *grid.points(*plan.bounds(chunk)), abort=abort)
+    return solve_points(problem, grid.points(*plan.bounds(chunk)), abort=abort)
 
 
 class BackendUnavailable(Exception):
@@ -169,7 +168,7 @@ class LocalProcesses:
     beside ``workers - 1`` worker processes.
 
     The backend interface, shared with :class:`spinup_cli.cluster.DaskCluster`:
-    ``open()`` (raises :class:`BackendUnavailable`), ``needs_compile()``
+    ``open()`` (raises :class:`BackendUnavailable`), ``needs_compile(problem)``
     (whether ``prepare`` will compile), ``prepare(problem, grid)`` (loads what
     this process needs before any chunk: here the kernels), ``solve(problem, grid,
     plan, chunks)`` yielding ``(chunk, columns)`` in completion order (raises
@@ -195,9 +194,9 @@ class LocalProcesses:
     def close(self):
         pass
 
-    def needs_compile(self):
+    def needs_compile(self, problem):
         """Whether :meth:`prepare` will compile the kernels (a cold cache)."""
-        return not kernels_cached()
+        return not kernels_cached(problem)
 
     def prepare(self, problem, grid):
         load_kernels(problem, grid)

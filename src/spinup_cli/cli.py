@@ -13,6 +13,7 @@ need them, so ``spinup --help`` and ``spinup check`` start quickly.
 import gc
 import json
 import math
+import numbers
 import os
 import signal
 import sys
@@ -229,7 +230,7 @@ def _estimate_time(config, grid):
     from .cancel import AbortFlag, Interrupted, call_interruptibly
     from .chunks import IN_PROCESS_POINTS, load_kernels
     from .core import aot
-    from .landing import Problem, solve_points
+    from .landing import Problem, kernels_cached, solve_points
 
     if aot.status() != "built":
         return "not estimated: the kernels are not built yet (the first sweep builds them)"
@@ -239,6 +240,8 @@ def _estimate_time(config, grid):
     index = np.unique(np.array(spread, dtype=np.int64))
     problem = Problem.from_config(config)
     points = grid.points_at(index)
+    if not kernels_cached(problem):
+        return "not estimated: the kernel for these parameter axes is not compiled yet"
     load_kernels(problem, grid)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
     on = f"on {workers} worker{'s' if workers > 1 else ''}"
@@ -249,7 +252,7 @@ def _estimate_time(config, grid):
     begun = time.perf_counter()
     timer.start()
     try:
-        call_interruptibly(solve_points, abort, problem, *points, None, abort)
+        call_interruptibly(solve_points, abort, problem, points, None, abort)
     except Interrupted:
         least = grid.size * ESTIMATE_BUDGET / len(index) / workers
         return (
@@ -277,19 +280,21 @@ def check(config_path, overrides, points):
     import numpy as np
 
     from .config import axis_at
-    from .grid import AXIS_NAMES, Grid
-    from .landing import COLUMN_UNITS, output_columns
+    from .grid import Grid
+    from .landing import column_unit, output_columns
     from .parameters import DERIVED_UNITS, derived_values, validity_warnings
     from .storage import row_bytes
 
     config = _load(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))
     for table, values in config.resolved().items():
-        if table == "sweep":
+        if table in ("sweep", "grid_order"):
             continue
         click.echo(f"[{table}]")
         for key, value in values.items():
-            if value is None:
+            if f"{table}.{key}" in config.parameter_axes:
+                click.echo(f"  # {key}: a parameter axis of [sweep]")
+            elif value is None:
                 click.echo(f"  # {key}: not set")
             else:
                 click.echo(f"  {key} = {_toml_value(value)}")
@@ -297,18 +302,17 @@ def check(config_path, overrides, points):
     for key, value in derived_values(config).items():
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
     grid = Grid.from_config(config)
-    shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, AXIS_NAMES, strict=True))
+    shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
     click.echo(f"[grid] {grid.size} points ({shape})")
-    for name, count in zip(AXIS_NAMES, grid.shape, strict=True):
-        ends = axis_at(getattr(grid, name), np.array([0, count - 1]))
-        unit = COLUMN_UNITS[name]
-        span = f"{ends[0]:g}" if count == 1 else f"{ends[0]:g} to {ends[1]:g}"
+    for (name, values), count in zip(grid.axes.items(), grid.shape, strict=True):
+        ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
+        unit = column_unit(name)
+        span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
         click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
-    slip, speed, sink = grid.points(0, points)
-    for i in range(len(slip)):
-        click.echo(
-            f"  {i}: slip_ratio={slip[i]:g} touchdown_speed={speed[i]:g} sink_rate={sink[i]:g}"
-        )
+    listed = grid.points(0, points)
+    for i in range(len(listed["slip_ratio"])):
+        values = " ".join(f"{name}={_axis_value(listed[name][i])}" for name in grid.names)
+        click.echo(f"  {i}: {values}")
     if grid.size > points:
         click.echo(f"  ... {grid.size - points} more")
     try:
@@ -322,6 +326,10 @@ def check(config_path, overrides, points):
     click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
     for warning in validity_warnings(config):
         _say(f"warning: {warning}")
+
+
+def _axis_value(value):
+    return f"{value:g}" if isinstance(value, numbers.Number) else str(value)
 
 
 def _backend(workers, scheduler, scheduler_file):

@@ -165,7 +165,7 @@ class DaskCluster:
             logging.getLogger(name).setLevel(level)
         self._log_levels = {}
 
-    def needs_compile(self):
+    def needs_compile(self, problem):
         return False  # the workers compile, each into its own cache
 
     def prepare(self, problem, grid):

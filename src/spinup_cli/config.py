@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import difflib
 import hashlib
+import itertools
 import json
 import math
 import re
@@ -231,12 +232,21 @@ def axis_at(values, index):
     """Values of an axis (a tuple or an :class:`AxisRange`) at positions ``index``."""
     if isinstance(values, AxisRange):
         return values.at(index)
+    if isinstance(values, np.ndarray):  # as the grid keeps it (strings, integers)
+        return values[index]
     return np.asarray(values, dtype=np.float64)[index]
 
 
-def _axis_values(axis, value):
-    """Expand an axis of [sweep]: a number, a list, or {start, stop, num}."""
+def _axis_values(axis, value, check=None, ranges=True):
+    """Expand an axis of [sweep]: a number, a list, or {start, stop, num}.
+
+    check(value) returns the value validated or raises ValueError; by default
+    that of grid axis ``axis``. ranges: whether {start, stop, num} is allowed.
+    """
+    check = check or (lambda v: check_axis_value(axis, v))
     if isinstance(value, dict):
+        if not ranges:
+            raise ValueError("takes a value or a list of values, not a range")
         extra = set(value) - {"start", "stop", "num"}
         if extra or set(value) != {"start", "stop", "num"}:
             raise ValueError(
@@ -246,8 +256,8 @@ def _axis_values(axis, value):
         num = value["num"]
         if isinstance(num, bool) or not isinstance(num, int) or num < 1:
             raise ValueError(f"num must be a whole number >= 1, got {num!r}")
-        start = check_axis_value(axis, value["start"])
-        stop = check_axis_value(axis, value["stop"])
+        start = check(value["start"])
+        stop = check(value["stop"])
         if num == 1 and start != stop:
             raise ValueError(
                 f"num = 1 gives one value but start ({start:g}) and stop ({stop:g}) differ; "
@@ -262,15 +272,15 @@ def _axis_values(axis, value):
     if isinstance(value, list):
         if not value:
             raise ValueError("an empty list gives a grid of zero points: give at least one value")
-        values = tuple(check_axis_value(axis, v) for v in value)
-        repeated = sorted({v for v in values if values.count(v) > 1})
+        values = tuple(check(v) for v in value)
+        repeated = [v for i, v in enumerate(values) if v in values[:i]]
         if repeated:
             raise ValueError(
-                f"{', '.join(f'{v:g}' for v in repeated)} given more than once; "
-                "each value once (a repeated value would repeat rows)"
+                f"{', '.join(f'{v:g}' if isinstance(v, float) else str(v) for v in repeated)} "
+                "given more than once; each value once (a repeated value would repeat rows)"
             )
         return values
-    return (check_axis_value(axis, value),)
+    return (check(value),)
 
 
 class Sweep(_Table):
@@ -311,6 +321,7 @@ class Config(_Table):
     _text: str | None = PrivateAttr(None)  # the TOML it was read from, if any
     _source: str | None = PrivateAttr(None)  # the file it was read from, if any
     _overrides: tuple = PrivateAttr(())  # the --set KEY=VALUE applied over it
+    _parameters: dict = PrivateAttr(default_factory=dict)  # parameter axes of [sweep]
 
     @model_validator(mode="after")
     def _physically_possible(self):
@@ -355,6 +366,12 @@ class Config(_Table):
         """Where it was read from: a file name, or None."""
         return self._source
 
+    @property
+    def parameter_axes(self):
+        """The parameter axes of [sweep], in the order written: dotted name ->
+        values (a tuple, or an :class:`AxisRange`). Empty without any."""
+        return dict(self._parameters)
+
     def axis(self, name):
         """The values of grid axis ``name``: from [sweep], else the [landing] point.
 
@@ -366,10 +383,13 @@ class Config(_Table):
     def resolved(self):
         """Every parameter with its defaults filled in, as plain data."""
         data = self.model_dump(mode="json")
+        axes = {**self._parameters, **{name: self.axis(name) for name in AXES}}
         data["sweep"] = {
             axis: values.as_data() if isinstance(values, AxisRange) else list(values)
-            for axis, values in ((name, self.axis(name)) for name in AXES)
+            for axis, values in axes.items()
         }
+        if self._parameters:  # the grid's order, which sorted keys would lose
+            data["grid_order"] = list(axes)
         return data
 
     def digest(self):
@@ -443,6 +463,167 @@ def _describe(error, text, source, overrides=None):
     return ConfigError(source, name, message, line)
 
 
+#: The parameters [sweep] takes as axes, by dotted name: (unit, meaning).
+PARAMETERS = {
+    "aircraft.mass": ("kg", "aircraft mass m"),
+    "aircraft.main_gear_wheels": ("-", "main-gear wheels n"),
+    "aircraft.gear_stiffness": ("N/m", "stiffness k of all main-gear struts together"),
+    "aircraft.gear_damping": ("N s/m", "damping c of all main-gear struts together"),
+    "aircraft.gravity": ("m/s^2", "gravitational acceleration g"),
+    "tire.radius": ("m", "unloaded tire radius R"),
+    "tire.mass": ("kg", "tire mass"),
+    "tire.vertical_stiffness": ("N/m", "tire vertical stiffness k_t"),
+    "rim.radius": ("m", "rim radius"),
+    "rim.mass": ("kg", "rim mass"),
+    "wheel.inertia": ("kg m^2", "wheel inertia I, given"),
+    "friction.sigma0": ("1/m", "LuGre bristle stiffness sigma0"),
+    "friction.sigma1": ("s/m", "LuGre bristle damping sigma1"),
+    "friction.sigma2": ("s/m", "LuGre viscous friction sigma2"),
+    "friction.mu_coulomb": ("-", "Coulomb friction coefficient mu_C"),
+    "friction.mu_static": ("-", "static friction coefficient mu_S"),
+    "friction.stribeck_velocity": ("m/s", "Stribeck velocity v_s"),
+    "model.vertical_load": ("-", "model switch: the vertical load on the tire"),
+    "model.rolling_radius": ("-", "model switch: the rolling radius"),
+    "model.friction_limit": ("-", "model switch: the saturation of |mu| (inf for none)"),
+    "model.wear_slip": ("-", "model switch: the slip in the wear integrand"),
+    "model.wear_coefficient": ("-", "Archard wear coefficient K"),
+    "model.hardness": ("Pa", "tire hardness H"),
+}
+#: Parameter axes of strings: each value runs in a kernel of its own.
+SWITCH_AXES = ("model.vertical_load", "model.rolling_radius", "model.wear_slip")
+#: Parameter axes of whole numbers; all others are floats.
+INTEGER_AXES = ("aircraft.main_gear_wheels",)
+# The parameters in checks across keys (tire against rim, the static load
+# against the tire): each check is monotonic in each, so the corners of the
+# grid are where it can fail.
+_CROSS_CHECKED = (
+    "aircraft.mass",
+    "aircraft.main_gear_wheels",
+    "aircraft.gravity",
+    "tire.radius",
+    "tire.mass",
+    "tire.vertical_stiffness",
+    "rim.radius",
+    "rim.mass",
+)
+_LANDING_TABLES = ("landing", "sweep")
+
+
+def _split_sweep(data):
+    """``data`` with the parameter axes taken out of [sweep], and those axes
+    as (dotted name, raw value) pairs in the order written.
+
+    A parameter is a dotted key, quoted (``"aircraft.mass" = ...``) or not
+    (TOML then nests it: ``aircraft = {mass = ...}``).
+    """
+    sweep = data.get("sweep")
+    if not isinstance(sweep, dict):
+        return data, []
+    kept, parameters = {}, []
+    for key, value in sweep.items():
+        if "." in key:
+            parameters.append((key, value))
+        elif isinstance(value, dict) and key in Config.model_fields and key not in AXES:
+            parameters += [(f"{key}.{sub}", v) for sub, v in value.items()]
+        else:
+            kept[key] = value
+    return {**data, "sweep": kept}, parameters
+
+
+def _not_sweepable(name):
+    """Why ``name`` cannot be a parameter axis, and what to write instead."""
+    table, _, key = name.partition(".")
+    if table in _LANDING_TABLES and key in AXES:
+        return f"the landing axes are written without a table: {key} = ..."
+    if table == "solver":
+        return "solver settings are not parameter axes; run one sweep per setting"
+    if name == "aircraft.name":
+        return "is a label, not a number"
+    near = difflib.get_close_matches(name, list(PARAMETERS), n=1, cutoff=0.6)
+    hint = f"did you mean {near[0]!r}? " if near else ""
+    return f"not a parameter that can be swept; {hint}they are listed in {DOCS}"
+
+
+def _parameter_check(name, data, text, source):
+    """check(value) for axis ``name``: the value as its own table validates it."""
+    table, _, key = name.partition(".")
+    model = Config.model_fields[table].annotation
+    base = dict(data.get(table) or {})
+
+    def check(value):
+        try:
+            validated = model.model_validate({**base, key: value})
+        except ValidationError as exc:
+            error = exc.errors()[0]
+            error = {**error, "loc": (table, *error["loc"])}
+            raise ValueError(_describe(error, text, source).message) from None
+        return getattr(validated, key)
+
+    return check
+
+
+def _sweep_line(text, name):
+    for written in (f'"{name}"', f"'{name}'", name):
+        line = _find_line(text, "sweep", written)
+        if line is not None:
+            return line
+    return _find_line(text, "sweep", None)
+
+
+def _parameter_axes(parameters, data, text, source, given):
+    """Validate the parameter axes: dotted name -> values, in the order written."""
+    axes = {}
+    for name, raw in parameters:
+        where = f'sweep."{name}"'
+
+        def fail(message, name=name, where=where):
+            if f"sweep.{name}" in given:
+                return ConfigError(f"--set sweep.{name}={given[f'sweep.{name}']}", None, message)
+            return ConfigError(source, where, message, _sweep_line(text, name))
+
+        if name not in PARAMETERS:
+            raise fail(_not_sweepable(name))
+        if name in axes:
+            raise fail("given twice; give each parameter axis once")
+        check = _parameter_check(name, data, text, source)
+        ranges = name not in SWITCH_AXES and name not in INTEGER_AXES
+        try:
+            axes[name] = _axis_values(name, raw, check, ranges)
+        except ValueError as exc:
+            raise fail(str(exc)) from None
+    return axes
+
+
+def _check_corners(config, data, axes, text, source):
+    """Validate the whole config at every corner of its parameter axes."""
+    crossed = [name for name in axes if name in _CROSS_CHECKED]
+    corners = itertools.product(*(axis_extremes(axes[name]) for name in crossed))
+    for corner in corners if crossed else ():
+        values = dict(zip(crossed, corner, strict=True))
+        tables = {name.partition(".")[0] for name in values}
+        changed = {table: dict(data.get(table) or {}) for table in tables}
+        for name, value in values.items():
+            table, _, key = name.partition(".")
+            changed[table][key] = value
+        try:
+            Config.model_validate({**data, **changed})
+        except ValidationError as exc:
+            at = ", ".join(f"{name} = {value:g}" for name, value in values.items())
+            message = _describe(exc.errors()[0], "", source).message
+            line = _find_line(text, "sweep", None)
+            raise ConfigError(source, "sweep", f"at {at}: {message}", line) from None
+    points = math.prod(len(v) for v in axes.values()) * math.prod(
+        len(config.axis(name)) for name in AXES
+    )
+    if points > MAX_POINTS:
+        raise ConfigError(
+            source,
+            "sweep",
+            f"the grid has {points:.3g} points, more than can be indexed ({MAX_POINTS:.3g}); "
+            "make its axes shorter",
+        )
+
+
 def parse_override(override):
     """``KEY=VALUE`` of ``--set`` as ``(table, key, value)``; raise ConfigError.
 
@@ -494,11 +675,15 @@ def parse_config(text, source="<config>", overrides=()):
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(source, None, f"not valid TOML: {exc}") from None
     data, given = apply_overrides(data, overrides)
+    data, parameters = _split_sweep(data)
     try:
         config = Config.model_validate(data)
     except ValidationError as exc:
         raise _describe(exc.errors()[0], text, source, given) from None
+    axes = _parameter_axes(parameters, data, text, str(source), given)
+    _check_corners(config, data, axes, text, str(source))
     config._text, config._source, config._overrides = text, str(source), tuple(overrides)
+    config._parameters = axes
     return config
 
 

@@ -1,5 +1,8 @@
-"""The sweep grid: the full product of the axes, slip_ratio slowest.
+"""The sweep grid: the full product of the axes, in grid order.
 
+Parameter axes (dotted names, :data:`~spinup_cli.config.PARAMETERS`) come
+first, in the order the config writes them, then the landing axes
+slip_ratio, touchdown_speed and sink_rate; the last axis varies fastest.
 Points are addressed by their index in grid order, so any range of them can be
 generated on its own, without building the whole grid in memory: a range axis
 is kept as its three numbers (:class:`~spinup_cli.config.AxisRange`).
@@ -10,30 +13,47 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import AXES, AxisRange, axis_at
+from .config import AXES, INTEGER_AXES, SWITCH_AXES, AxisRange, axis_at
 
 AXIS_NAMES = tuple(AXES)  # slip_ratio, touchdown_speed, sink_rate: slowest first
 
 
-def _compact(values):
+def _compact(name, values):
     # Lists become arrays once, here: a chunk then indexes them without
     # converting a tuple every time.
-    return values if isinstance(values, AxisRange) else np.asarray(values, dtype=np.float64)
+    if isinstance(values, AxisRange):
+        return values
+    if name in SWITCH_AXES:
+        return np.asarray(values, dtype=object)
+    if name in INTEGER_AXES:
+        return np.asarray(values, dtype=np.int64)
+    if name == "model.friction_limit":  # "none" is no limit: inf (docs/output.md)
+        return np.asarray([math.inf if v == "none" else v for v in values], dtype=np.float64)
+    return np.asarray(values, dtype=np.float64)
 
 
 @dataclass(frozen=True, eq=False)
 class Grid:
-    slip_ratio: object  # each axis: a float64 array or an AxisRange
-    touchdown_speed: object
-    sink_rate: object
+    axes: dict  # axis name -> its values (a numpy array or an AxisRange), grid order
 
     @classmethod
     def from_config(cls, config):
-        return cls(*(_compact(config.axis(name)) for name in AXIS_NAMES))
+        axes = {**config.parameter_axes, **{name: config.axis(name) for name in AXIS_NAMES}}
+        return cls({name: _compact(name, values) for name, values in axes.items()})
+
+    @property
+    def names(self):
+        """The axes' names, slowest first."""
+        return tuple(self.axes)
+
+    @property
+    def parameters(self):
+        """The names of the parameter axes (all but the landing axes)."""
+        return tuple(name for name in self.axes if name not in AXES)
 
     @property
     def shape(self):
-        return tuple(len(getattr(self, name)) for name in AXIS_NAMES)
+        return tuple(len(values) for values in self.axes.values())
 
     @property
     def size(self):
@@ -41,16 +61,14 @@ class Grid:
         return math.prod(self.shape)
 
     def points(self, start=0, stop=None):
-        """Axis values of points ``start`` to ``stop`` (exclusive), as float64 arrays.
-
-        Returns ``(slip_ratio, touchdown_speed, sink_rate)``.
-        """
+        """Axis values of points ``start`` to ``stop`` (exclusive): name -> array."""
         stop = self.size if stop is None else min(stop, self.size)
         return self.points_at(np.arange(start, stop, dtype=np.int64))
 
     def points_at(self, index):
-        """Axis values of the points at grid indices ``index`` (int64 array)."""
+        """Axis values of the points at grid indices ``index`` (int64 array): name -> array."""
         coords = np.unravel_index(index, self.shape)
-        return tuple(
-            axis_at(getattr(self, name), c) for name, c in zip(AXIS_NAMES, coords, strict=True)
-        )
+        return {
+            name: axis_at(values, c)
+            for (name, values), c in zip(self.axes.items(), coords, strict=True)
+        }

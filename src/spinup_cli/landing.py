@@ -7,13 +7,21 @@ a ``status`` message in its row, and nothing raises. The one exception is an
 interrupt (:mod:`.cancel`): results cut short are never returned.
 """
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
 from .cancel import AbortFlag, call_interruptibly
+from .config import AXES, INTEGER_AXES, PARAMETERS, SWITCH_AXES
 from .core.types import DEFAULT_WIDTH, HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
-from .parameters import bottoming_load, derived_values, landing_model, solver_settings
+from .parameters import (
+    bottoming_load,
+    derived_values,
+    model_from_values,
+    parameter_values,
+    solver_settings,
+)
 from .physics.tire import initial_wheel_speed
 from .physics.wear import wear_volume
 
@@ -71,88 +79,208 @@ assert tuple(HISTORY_UNITS) == HISTORY_COLUMNS
 
 
 def output_columns(config):
-    """The sweep columns this config produces (wear_volume only with K and H)."""
-    has_volume = config.model.wear_coefficient is not None
-    return [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
+    """The sweep columns this config produces, in file order: its parameter
+    axes first, then those of COLUMN_UNITS (wear_volume only with K and H)."""
+    has_volume = config.model.wear_coefficient is not None or any(
+        name in config.parameter_axes for name in ("model.wear_coefficient", "model.hardness")
+    )
+    base = [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
+    return [*config.parameter_axes, *base]
+
+
+def column_unit(name):
+    """The unit of a sweep column, a parameter axis's included."""
+    return COLUMN_UNITS[name] if name in COLUMN_UNITS else PARAMETERS[name][0]
+
+
+def column_description(name):
+    """What a sweep column holds, a parameter axis's included."""
+    if name in COLUMN_DESCRIPTIONS:
+        return COLUMN_DESCRIPTIONS[name]
+    return f"parameter axis: {PARAMETERS[name][1]}"
+
+
+def column_kind(name):
+    """``"string"``, ``"bool"``, ``"int"`` or ``"float"``: how a column is stored."""
+    if name == "status" or name in SWITCH_AXES:
+        return "string"
+    if name == "tire_bottomed":
+        return "bool"
+    if name in ("steps", "rejected_steps") or name in INTEGER_AXES:
+        return "int"
+    return "float"
 
 
 @dataclass(frozen=True)
 class Problem:
     """A config turned into what the kernels take, computed once per sweep."""
 
-    model: tuple  # core.types.LandingModel
+    values: dict  # parameters.parameter_values of the config
+    model: tuple  # core.types.LandingModel of those values
     solver: tuple  # core.types.SolverSettings
-    wear_coefficient: float | None
-    hardness: float | None
-    bottoming_load: float  # [N] the load that deflects the tire onto its rim
+    parameters: tuple = ()  # names of the grid's parameter axes, slowest first
 
     @classmethod
     def from_config(cls, config):
+        values = parameter_values(config)
         return cls(
-            landing_model(config),
-            solver_settings(config),
-            config.model.wear_coefficient,
-            config.model.hardness,
-            bottoming_load(config),
+            values, model_from_values(values), solver_settings(config), tuple(config.parameter_axes)
         )
 
 
-def solve_points(problem, slip_ratio, touchdown_speed, sink_rate, width=None, abort=None):
-    """Integrate the landings given by three equal-length arrays of axis values.
+def _switch_groups(points, switches):
+    """Indices of the points that share their switch values, one array per
+    combination; None for all the points at once (no switch axis)."""
+    if not switches:
+        return None
+    keys = np.stack([np.unique(points[name], return_inverse=True)[1] for name in switches])
+    _, group = np.unique(keys, axis=1, return_inverse=True)
+    return [np.flatnonzero(group == g) for g in range(group.max() + 1)]
 
+
+def _kernel_model(values, parameters):
+    """The model of a group of points: numbers where its parameters take one
+    value (the kernel of a sweep without parameter axes), else the fields
+    they touch as arrays, one value per point (core.lanes)."""
+    uniform = all(
+        (values[name] == values[name][0]).all() for name in parameters if name not in SWITCH_AXES
+    )
+    if uniform:
+        values = {
+            name: value[0] if isinstance(value, np.ndarray) else value
+            for name, value in values.items()
+        }
+    return model_from_values(values)
+
+
+def _integrate(model, solver, speeds, sinks, omega0, width, abort):
+    """The batched kernel on these landings: ``(real, ints)`` as it writes them."""
+    from .core.aot import batch_kernel
+
+    if any(isinstance(field, np.ndarray) for field in model):
+        from .core.batch import integrate_points  # a kernel of its own (core.lanes)
+    else:
+        integrate_points = batch_kernel()  # built, compiled or loaded on first use
+    n = speeds.shape[0]
+    real = np.empty((n, 4))
+    ints = np.empty((n, 3), dtype=np.int64)
+    integrate_points(
+        model,
+        (solver,),
+        np.zeros(n, dtype=np.int64),  # every point uses the one solver setting
+        speeds,
+        sinks,
+        omega0,
+        real,
+        ints,
+        DEFAULT_WIDTH if width is None else int(width),
+        abort.array,
+    )
+    return real, ints
+
+
+def solve_points(problem, points, width=None, abort=None):
+    """Integrate the landings at ``points``: axis name -> equal-length array.
+
+    points: the landing axes (slip_ratio, touchdown_speed, sink_rate) and
+    ``problem.parameters``, as :meth:`~spinup_cli.grid.Grid.points` gives them.
+    Points of different switch values run in kernel calls of their own; the
+    other parameters may differ from lane to lane of one batch.
     width: lanes of the batched kernel (results do not depend on it).
     abort: an :class:`~.cancel.AbortFlag` another thread may set to stop the
     kernel; :class:`~.cancel.Interrupted` is raised then.
     Returns a dict of numpy arrays keyed by the sweep column names.
     """
-    from .core.aot import batch_kernel
-
-    integrate_points = batch_kernel()  # built, compiled or loaded on first use
-    slip_ratio = np.ascontiguousarray(slip_ratio, dtype=np.float64)
-    touchdown_speed = np.ascontiguousarray(touchdown_speed, dtype=np.float64)
-    sink_rate = np.ascontiguousarray(sink_rate, dtype=np.float64)
-    omega0 = initial_wheel_speed(slip_ratio, touchdown_speed, problem.model.static_radius)
-    n = slip_ratio.shape[0]
-    real = np.empty((n, 4))
-    ints = np.empty((n, 3), dtype=np.int64)
-    integrate_points(
-        problem.model,
-        (problem.solver,),
-        np.zeros(n, dtype=np.int64),  # every point uses the one solver setting
-        touchdown_speed,
-        sink_rate,
-        omega0,
-        real,
-        ints,
-        DEFAULT_WIDTH if width is None else int(width),
-        (abort or AbortFlag()).array,
-    )
+    flag = abort or AbortFlag()
+    points = dict(points)
+    for name in AXES:
+        points[name] = np.ascontiguousarray(points[name], dtype=np.float64)
+    speed, sink = points["touchdown_speed"], points["sink_rate"]
+    values = {**problem.values, **{name: points[name] for name in problem.parameters}}
+    n = speed.shape[0]
+    switches = [name for name in problem.parameters if name in SWITCH_AXES]
+    groups = _switch_groups(points, switches)
+    if groups is None:
+        model = _kernel_model(values, problem.parameters)
+        omega0 = initial_wheel_speed(points["slip_ratio"], speed, model.static_radius)
+        real, ints = _integrate(model, problem.solver, speed, sink, omega0, width, flag)
+    else:
+        omega0 = np.empty(n)
+        real = np.empty((n, 4))
+        ints = np.empty((n, 3), dtype=np.int64)
+        for index in groups:
+            group = {
+                name: value[index] if isinstance(value, np.ndarray) else value
+                for name, value in values.items()
+            }
+            group.update({name: group[name][0] for name in switches})
+            model = _kernel_model(group, problem.parameters)
+            omega0[index] = initial_wheel_speed(
+                points["slip_ratio"][index], speed[index], model.static_radius
+            )
+            real[index], ints[index] = _integrate(
+                model, problem.solver, speed[index], sink[index], omega0[index], width, flag
+            )
+            if flag.is_set():
+                break
     if abort is not None:
         abort.raise_if_set()
-    return _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints)
+    return _columns(problem, points, values, omega0, real, ints)
 
 
-def kernels_cached():
-    """Whether the batched kernel is built or cached: loading it compiles nothing."""
+def load_kernels(problem, points):
+    """Load every kernel :func:`solve_points` will call for ``points``; compile
+    those not in the cache.
+
+    By solving for no time: the kernel of numbers, and, with parameter axes
+    of numbers, the kernel that takes their fields as arrays (core.lanes).
+    """
+    solver = problem.solver._replace(duration=0.0)
+    first = {name: values[:1] for name, values in points.items()}
+    solve_points(dataclasses.replace(problem, solver=solver), first)
+    numeric = [name for name in problem.parameters if name not in SWITCH_AXES]
+    if numeric:
+        values = {**problem.values, **{name: first[name] for name in numeric}}
+        values.update({name: first[name][0] for name in problem.parameters if name in SWITCH_AXES})
+        speed = np.ascontiguousarray(first["touchdown_speed"], dtype=np.float64)
+        sink = np.ascontiguousarray(first["sink_rate"], dtype=np.float64)
+        _integrate(model_from_values(values), solver, speed, sink, speed, None, AbortFlag())
+
+
+def kernels_cached(problem=None):
+    """Whether the batched kernels ``problem`` needs are built or cached:
+    loading them compiles nothing. Without a problem, the kernel of numbers."""
     from .core.aot import kernel_ready
 
-    return kernel_ready()
+    if not kernel_ready():
+        return False
+    numeric = [] if problem is None else [n for n in problem.parameters if n not in SWITCH_AXES]
+    if not numeric:
+        return True
+    from .core._jit import is_cached
+    from .core.batch import integrate_points
+
+    values = {**problem.values, **{name: np.zeros(1) for name in numeric}}
+    model = model_from_values(values)
+    return is_cached(integrate_points, (model, (problem.solver,)))
 
 
-def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints):
+def _columns(problem, points, values, omega0, real, ints):
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
     real[ints[:, 2] != STATUS_OK] = np.nan
-    columns = {
-        "slip_ratio": slip_ratio,
-        "touchdown_speed": touchdown_speed,
-        "sink_rate": sink_rate,
-        "initial_wheel_speed": omega0,
-        "wear": real[:, 0].copy(),
-    }
-    if problem.wear_coefficient is not None:
+    columns = {name: points[name] for name in problem.parameters}
+    columns.update(
+        slip_ratio=points["slip_ratio"],
+        touchdown_speed=points["touchdown_speed"],
+        sink_rate=points["sink_rate"],
+        initial_wheel_speed=omega0,
+        wear=real[:, 0].copy(),
+    )
+    coefficient, hardness = values["model.wear_coefficient"], values["model.hardness"]
+    if coefficient is not None:
         columns["wear_volume"] = wear_volume(
-            real[:, 0], touchdown_speed, problem.wear_coefficient, problem.hardness
+            real[:, 0], points["touchdown_speed"], coefficient, hardness
         )
     columns.update(
         spinup_time=real[:, 1].copy(),
@@ -163,7 +291,7 @@ def _columns(problem, slip_ratio, touchdown_speed, sink_rate, omega0, real, ints
         status=np.array([STATUS_MESSAGES[int(code)] for code in ints[:, 2]], dtype=object),
         # Deflection F_R / k_t (eqs. 3-8) past the section R - rim radius, at
         # the largest load; false where the point failed (no peak load).
-        tire_bottomed=real[:, 2] > problem.bottoming_load,
+        tire_bottomed=real[:, 2] > bottoming_load(values),
     )
     return columns
 
@@ -222,11 +350,11 @@ def run_landing(
     )
     abort.raise_if_set()
     peak_load, peak_mu, spin = stats
+    landing = {name: np.array([getattr(point, name)]) for name in AXES}
     columns = _columns(
-        problem,
-        np.array([point.slip_ratio]),
-        np.array([point.touchdown_speed]),
-        np.array([point.sink_rate]),
+        dataclasses.replace(problem, parameters=()),
+        landing,
+        problem.values,
         np.array([omega0]),
         np.array([[wear, spin, peak_load, peak_mu]]),
         counts.reshape(1, 3).copy(),

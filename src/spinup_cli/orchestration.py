@@ -281,7 +281,7 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
             log(f"the checkpoint of chunk {chunk} is damaged ({reason}); it is recomputed")
         checkpoints.start(_manifest(config, plan))
         problem = Problem.from_config(config)
-        compiling = backend.needs_compile()
+        compiling = backend.needs_compile(problem)
         if compiling:
             log(
                 "compiling the kernels for this machine, once (15-60 s); "

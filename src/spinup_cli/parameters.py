@@ -7,7 +7,9 @@ Importing this module does not import numba.
 
 import math
 
-from .config import axis_extremes
+import numpy as np
+
+from .config import PARAMETERS, axis_extremes
 from .core.types import (
     LOAD_GEAR,
     LOAD_STATIC,
@@ -22,6 +24,33 @@ from .physics import gear, tire, wheel
 from .physics.wear import WEAR_SLIP_MODES
 
 
+def parameter_values(config):
+    """Every parameter a sweep can vary, as the config sets it: dotted name -> value."""
+    return {
+        name: getattr(getattr(config, name.partition(".")[0]), name.partition(".")[2])
+        for name in PARAMETERS
+    }
+
+
+def static_values(values):
+    """``(static_load [N], static_rolling_radius [m], wheel_inertia [kg m^2])``.
+
+    values: :func:`parameter_values`, any of them an array of one value per
+    point (a parameter sweep): the results are then arrays, each element the
+    bits the scalar formula gives for that point's values.
+    """
+    load = gear.static_tire_load(
+        values["aircraft.mass"], values["aircraft.gravity"], values["aircraft.main_gear_wheels"]
+    )
+    radius = tire.rolling_radius(load, values["tire.radius"], values["tire.vertical_stiffness"])
+    inertia = values["wheel.inertia"]
+    if inertia is None:
+        inertia = wheel.wheel_inertia(
+            values["tire.mass"], values["tire.radius"], values["rim.mass"], values["rim.radius"]
+        )
+    return load, radius, inertia
+
+
 def derived_values(config):
     """Values docs/model.md derives from the parameters, keyed by name.
 
@@ -29,12 +58,8 @@ def derived_values(config):
     zero_slip_wheel_speed [rad/s] at the [landing] touchdown speed,
     touchdown_load [N] (eq. 2 at z = 0, ż = sink rate).
     """
-    a, t, r = config.aircraft, config.tire, config.rim
-    load = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
-    radius = tire.rolling_radius(load, t.radius, t.vertical_stiffness)
-    inertia = config.wheel.inertia
-    if inertia is None:
-        inertia = wheel.wheel_inertia(t.mass, t.radius, r.mass, r.radius)
+    a = config.aircraft
+    load, radius, inertia = static_values(parameter_values(config))
     touchdown = gear.tire_load(
         gear.strut_force(0.0, config.landing.sink_rate, a.gear_stiffness, a.gear_damping),
         a.main_gear_wheels,
@@ -50,13 +75,14 @@ def derived_values(config):
     }
 
 
-def bottoming_load(config):
+def bottoming_load(values):
     """The load that deflects the tire by its whole section, ``k_t (R - r_rim)`` [N].
 
+    values: :func:`parameter_values` (numbers, or arrays of one per point).
     Past it the linear tire of eqs. 3-8 would press through its rim, which
     the model does not know: the output marks such points ``tire_bottomed``.
     """
-    return config.tire.vertical_stiffness * (config.tire.radius - config.rim.radius)
+    return values["tire.vertical_stiffness"] * (values["tire.radius"] - values["rim.radius"])
 
 
 def validity_warnings(config):
@@ -68,7 +94,7 @@ def validity_warnings(config):
     baseline touches down past it.
     """
     a, t, r = config.aircraft, config.tire, config.rim
-    limit = bottoming_load(config)
+    limit = bottoming_load(parameter_values(config))
     section = t.radius - r.radius
     static = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
     sink = axis_extremes(config.axis("sink_rate"))[1]
@@ -102,33 +128,51 @@ DERIVED_UNITS = {
 }
 
 
+def _number(value):
+    # An array of one value per point stays one (float64), anything else is a float.
+    if isinstance(value, np.ndarray):
+        return np.ascontiguousarray(value, dtype=np.float64)
+    return float(value)
+
+
+def model_from_values(values):
+    """The :class:`LandingModel` of parameter values (:func:`parameter_values`), SI units.
+
+    A float field is an array where its values are (a parameter sweep, see
+    core.lanes); the switches (model.vertical_load, rolling_radius,
+    wear_slip) are one value each. friction_limit "none" is inf.
+    """
+    load, radius, inertia = static_values(values)
+    limit = values["model.friction_limit"]
+    return LandingModel(
+        mass=_number(values["aircraft.mass"]),
+        wheels=_number(values["aircraft.main_gear_wheels"]),
+        gear_stiffness=_number(values["aircraft.gear_stiffness"]),
+        gear_damping=_number(values["aircraft.gear_damping"]),
+        gravity=_number(values["aircraft.gravity"]),
+        tire_radius=_number(values["tire.radius"]),
+        tire_stiffness=_number(values["tire.vertical_stiffness"]),
+        inertia=_number(inertia),
+        sigma0=_number(values["friction.sigma0"]),
+        sigma1=_number(values["friction.sigma1"]),
+        sigma2=_number(values["friction.sigma2"]),
+        mu_coulomb=_number(values["friction.mu_coulomb"]),
+        mu_static=_number(values["friction.mu_static"]),
+        stribeck_velocity=_number(values["friction.stribeck_velocity"]),
+        friction_limit=math.inf if isinstance(limit, str) else _number(limit),
+        static_load=_number(load),
+        static_radius=_number(radius),
+        load_mode=LOAD_GEAR if values["model.vertical_load"] == "gear" else LOAD_STATIC,
+        radius_mode=(
+            RADIUS_DYNAMIC if values["model.rolling_radius"] == "dynamic" else RADIUS_STATIC
+        ),
+        wear_slip_mode=WEAR_SLIP_MODES.index(values["model.wear_slip"]),
+    )
+
+
 def landing_model(config):
     """The :class:`LandingModel` of a config, SI units."""
-    a, t, f, m = config.aircraft, config.tire, config.friction, config.model
-    derived = derived_values(config)
-    limit = math.inf if m.friction_limit == "none" else float(m.friction_limit)
-    return LandingModel(
-        mass=float(a.mass),
-        wheels=float(a.main_gear_wheels),
-        gear_stiffness=float(a.gear_stiffness),
-        gear_damping=float(a.gear_damping),
-        gravity=float(a.gravity),
-        tire_radius=float(t.radius),
-        tire_stiffness=float(t.vertical_stiffness),
-        inertia=float(derived["wheel_inertia"]),
-        sigma0=float(f.sigma0),
-        sigma1=float(f.sigma1),
-        sigma2=float(f.sigma2),
-        mu_coulomb=float(f.mu_coulomb),
-        mu_static=float(f.mu_static),
-        stribeck_velocity=float(f.stribeck_velocity),
-        friction_limit=limit,
-        static_load=float(derived["static_load"]),
-        static_radius=float(derived["static_rolling_radius"]),
-        load_mode=LOAD_GEAR if m.vertical_load == "gear" else LOAD_STATIC,
-        radius_mode=RADIUS_DYNAMIC if m.rolling_radius == "dynamic" else RADIUS_STATIC,
-        wear_slip_mode=WEAR_SLIP_MODES.index(m.wear_slip),
-    )
+    return model_from_values(parameter_values(config))
 
 
 def solver_settings(config):

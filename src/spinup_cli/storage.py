@@ -30,12 +30,10 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from . import __version__
-from .landing import COLUMN_DESCRIPTIONS, COLUMN_UNITS
+from .landing import COLUMN_UNITS, column_description, column_kind, column_unit
 
 META_PREFIX = "spinup."
-INT_COLUMNS = {"steps", "rejected_steps"}
-STRING_COLUMNS = {"status"}
-BOOL_COLUMNS = {"tire_bottomed"}
+ARROW_TYPES = {"string": pa.string(), "bool": pa.bool_(), "int": pa.int64(), "float": pa.float64()}
 NUMPY_TYPES = {pa.float64(): np.float64, pa.int64(): np.int64}
 SIDE_SUFFIXES = (".partial", ".lock")  # names made beside an output
 DISK_FULL = {errno.ENOSPC, errno.EDQUOT}
@@ -100,11 +98,7 @@ def count_failures(table):
 
 
 def _column_type(name):
-    if name in STRING_COLUMNS:
-        return pa.string()
-    if name in BOOL_COLUMNS:
-        return pa.bool_()
-    return pa.int64() if name in INT_COLUMNS else pa.float64()
+    return ARROW_TYPES[column_kind(name)]
 
 
 def count_bottomed(table):
@@ -121,7 +115,7 @@ def schema(columns):
             pa.field(
                 n,
                 _column_type(n),
-                metadata={"unit": COLUMN_UNITS[n], "description": COLUMN_DESCRIPTIONS[n]},
+                metadata={"unit": column_unit(n), "description": column_description(n)},
             )
             for n in columns
         ]
@@ -152,7 +146,8 @@ def file_metadata(config, config_text=None):
         "derived_units": json.dumps(DERIVED_UNITS),
         "config_hash": config.digest(),
         "version": __version__,
-        "units": json.dumps(COLUMN_UNITS),
+        # The parameter axes' units first: a sweep without any keeps its bytes.
+        "units": json.dumps({**{n: column_unit(n) for n in config.parameter_axes}, **COLUMN_UNITS}),
     }
     return {META_PREFIX + k: v for k, v in values.items()}
 

@@ -90,7 +90,7 @@ def test_sweep_output_does_not_depend_on_width():
         "sink_rate = [1.0, 2.0, 3.0]\ntouchdown_speed = [70.0, 90.0]\n"
     )
     problem, grid = Problem.from_config(config), Grid.from_config(config)
-    results = [solve_points(problem, *grid.points(), width=w) for w in (1, 2, 5, 16, 100)]
+    results = [solve_points(problem, grid.points(), width=w) for w in (1, 2, 5, 16, 100)]
     for other in results[1:]:
         for name, column in results[0].items():
             assert np.array_equal(column, other[name]), name

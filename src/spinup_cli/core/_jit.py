@@ -33,19 +33,27 @@ jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 inline = numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")
 
 
-def is_cached(dispatcher):
+def is_cached(dispatcher, leading=None):
     """Whether numba's cache holds ``dispatcher``: loading it compiles nothing.
 
-    numba writes its index once a compile has finished. False where numba's
-    internals are not what this expects, so that callers take the careful path.
+    leading: the first arguments of a call, when it matters which of the
+    dispatcher's compiled types (a parameter sweep's model, core.lanes) is
+    cached. numba writes its index once a compile has finished. False where
+    numba's internals are not what this expects, so that callers take the
+    careful path.
     """
     import os
 
     try:
-        index = dispatcher._cache._cache_file._index_path
-    except AttributeError:
+        cache_file = dispatcher._cache._cache_file
+        if not os.path.exists(cache_file._index_path):
+            return False
+        if leading is None:
+            return True
+        types = tuple(numba.typeof(value) for value in leading)
+        return any(key[0][: len(types)] == types for key in cache_file._load_index())
+    except (AttributeError, TypeError, OSError, IndexError):
         return False
-    return os.path.exists(index)
 
 
 @intrinsic

@@ -40,6 +40,7 @@ from .dopri import (
     spinup_crossed,
     tally,
 )
+from .lanes import lane_storage, store_lane
 from .rhs import STATE_SIZE
 from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
@@ -120,6 +121,8 @@ def integrate_points(
 ):
     """Integrate landings ``k = 0..n-1`` in batches of ``width`` lanes.
 
+    p: a :class:`~.types.LandingModel`; a float field may be an array of n
+    values, one per landing (:mod:`.lanes`).
     solvers: a tuple of :class:`~.types.SolverSettings`; landing k uses
     ``solvers[solver_of[k]]``, so fixed-step and adaptive lanes, or lanes of
     different tolerances, can run side by side (a sweep passes one).
@@ -155,6 +158,8 @@ def integrate_points(
     retried = np.zeros(lanes, dtype=np.bool_)
     plain = np.zeros(lanes, dtype=np.bool_)
     point = np.full(lanes, -1, dtype=np.int64)
+    # The model each lane runs: p itself, unless p varies by landing.
+    P = lane_storage(p, lanes)
 
     queued = 0
     active = 0
@@ -167,6 +172,7 @@ def integrate_points(
                 if point[lane] < 0 and queued < n:
                     s = solvers[solver_of[queued]]
                     point[lane] = queued
+                    store_lane(P, p, queued, lane)
                     lane_speed[lane] = speeds[queued]
                     lane_atol[lane] = s.atol
                     lane_rtol[lane] = s.rtol
@@ -184,7 +190,7 @@ def integrate_points(
                         lane_speed,
                         sink_rates[queued],
                         omega0s[queued],
-                        p,
+                        P,
                         s,
                         stats,
                         counts,
@@ -199,7 +205,7 @@ def integrate_points(
             ends = t[lane] + h[lane] >= lane_duration[lane]
             last[lane] = ends
             h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
-        attempt_lanes(Y, Y_new, K, h, lane_speed, p, S, obs)
+        attempt_lanes(Y, Y_new, K, h, lane_speed, P, S, obs)
         error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check)
         if not take_plain_steps(
             Y,
@@ -236,7 +242,7 @@ def integrate_points(
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
-                        record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], p, stats, S)
+                        record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S)
                     accept(Y, Y_new, K, obs, lane, stats, counts)
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
                     finished = not t[lane] < s.duration

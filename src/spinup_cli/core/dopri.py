@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from ._jit import inline, jit
+from .lanes import lane_model
 from .rhs import RHS_INPUTS, STATE_SIZE, contact, rates
 from .types import (
     HISTORY_COLUMNS,
@@ -115,7 +116,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
     """
     for lane in range(first, stop):
         d0, d1, d2, d3, d4, load, slip, mu = rates(
-            S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], p
+            S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], lane_model(p, lane)
         )
         out[0, lane] = d0
         out[1, lane] = d1
@@ -342,7 +343,8 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
     for _ in range(LOCATE_ITERATIONS):
         mid = 0.5 * (lo + hi)
         dense_state(Y, K, lane, h, mid, S)
-        if abs(contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, p)[4]) <= SPINUP_SLIP:
+        q = lane_model(p, lane)
+        if abs(contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, q)[4]) <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid

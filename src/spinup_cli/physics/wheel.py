@@ -8,8 +8,12 @@ def wheel_inertia(tire_mass, tire_radius, rim_mass, rim_radius):
     flat disc of radius r_r, ``I_r = (m_r/2) r_r^2 + (m_r/2) r_r^2 / 2``.
     Masses [kg], radii [m].
     """
-    tire = tire_mass * tire_radius**2
-    rim = 0.5 * rim_mass * rim_radius**2 + 0.5 * rim_mass * rim_radius**2 / 2.0
+    # Products, not **2: Python's pow and numpy's square differ in the last
+    # bit for some radii, and a swept radius (numpy) must give the bits of
+    # the same radius set in a config (Python).
+    tire = tire_mass * (tire_radius * tire_radius)
+    rim_squared = rim_radius * rim_radius
+    rim = 0.5 * rim_mass * rim_squared + 0.5 * rim_mass * rim_squared / 2.0
     return tire + rim
 
 
