@@ -456,7 +456,7 @@ def _describe(error, text, source, overrides=None):
             table, key = (table, first) if table else (first, None)
     name = ".".join(part for part in (table, key) if part)
     if overrides and name in overrides:
-        return ConfigError(f"--set {name}={overrides[name]}", None, message)
+        return ConfigError(f"--set {overrides[name]}", None, message)
     line = _find_line(text, table, key) if table else None
     if line is None and table and key:
         line = _find_line(text, table, None)
@@ -578,7 +578,7 @@ def _parameter_axes(parameters, data, text, source, given):
 
         def fail(message, name=name, where=where):
             if f"sweep.{name}" in given:
-                return ConfigError(f"--set sweep.{name}={given[f'sweep.{name}']}", None, message)
+                return ConfigError(f"--set {given[f'sweep.{name}']}", None, message)
             return ConfigError(source, where, message, _sweep_line(text, name))
 
         if name not in PARAMETERS:
@@ -651,7 +651,7 @@ def parse_override(override):
 
 def apply_overrides(data, overrides):
     """``data`` (parsed TOML) with each ``--set KEY=VALUE`` applied, and the
-    overridden names -> their values as given (for messages)."""
+    overridden names -> the ``--set`` as given (for messages)."""
     given = {}
     for override in overrides:
         table, key, value = parse_override(override)
@@ -659,7 +659,7 @@ def apply_overrides(data, overrides):
         if not isinstance(section, dict):
             raise ConfigError(f"--set {override}", None, f"{table} is a value, not a table")
         section[key] = value
-        given[f"{table}.{key}"] = override.partition("=")[2].strip()
+        given[f"{table}.{key}"] = override
     return data, given
 
 

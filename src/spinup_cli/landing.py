@@ -260,7 +260,7 @@ def kernels_cached(problem=None):
     from .core._jit import is_cached
     from .core.batch import integrate_points
 
-    values = {**problem.values, **{name: np.zeros(1) for name in numeric}}
+    values = {**problem.values, **{name: np.array([problem.values[name]]) for name in numeric}}
     model = model_from_values(values)
     return is_cached(integrate_points, (model, (problem.solver,)))
 
