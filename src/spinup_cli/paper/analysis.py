@@ -27,28 +27,42 @@ def relative_error(ours, paper=TABLE3_WEAR):
     return (ours - paper) / paper
 
 
-def table3_config(switches):
-    model = "\n".join(
-        f"{key} = {value!r}".replace("'", '"') if isinstance(value, str) else f"{key} = {value}"
-        for key, value in switches.items()
-    )
+def table3_config(switches=None, axes=""):
+    """The Table 3 grid; with ``switches`` (name -> value), under those
+    switches; ``axes``: TOML lines of parameter axes for its [sweep]."""
+    model = "\n".join(f"{key} = {_toml(value)}" for key, value in (switches or {}).items())
     speeds = ", ".join(str(v) for v in TABLE3_SPEEDS)
     slips = ", ".join(str(s) for s in TABLE3_SLIPS)
     return parse_config(
-        f"[model]\n{model}\n[sweep]\nslip_ratio = [{slips}]\ntouchdown_speed = [{speeds}]\n"
+        f"[model]\n{model}\n[sweep]\n{axes}slip_ratio = [{slips}]\ntouchdown_speed = [{speeds}]\n"
     )
+
+
+def _toml(value):
+    return f'"{value}"' if isinstance(value, str) else str(value)
 
 
 def switch_ranking():
     """Every combination of the switches on the Table 3 grid, ranked by mean |error|.
 
-    Returns a list of dicts: the switches, mean and largest |relative error|,
-    and the static-wheel and pre-spun wear at 75.6 m/s.
+    One sweep, the switches its parameter axes. Returns a list of dicts: the
+    switches, mean and largest |relative error|, and the static-wheel and
+    pre-spun wear at 75.6 m/s.
     """
+    axes = "".join(
+        f'"model.{key}" = [{", ".join(_toml(v) for v in values)}]\n'
+        for key, values in SWITCHES.items()
+    )
+    frame = sweep(table3_config(axes=axes))
     rows = []
     for combo in itertools.product(*SWITCHES.values()):
         switches = dict(zip(SWITCHES, combo, strict=True))
-        wear = pivot(sweep(table3_config(switches)), "slip_ratio", "touchdown_speed")
+        chosen = np.ones(len(frame), dtype=bool)
+        for key, value in switches.items():
+            # friction_limit "none" is stored as inf (docs/output.md).
+            stored = np.inf if value == "none" and key == "friction_limit" else value
+            chosen &= (frame[f"model.{key}"] == stored).to_numpy()
+        wear = pivot(frame[chosen], "slip_ratio", "touchdown_speed")
         error = np.abs(relative_error(wear))
         rows.append(
             dict(
