@@ -175,3 +175,24 @@ def test_workers_and_resume_give_the_same_parameter_sweep(write_config, tmp_path
     assert one.read_bytes() == two.read_bytes()
     frame = pd.read_parquet(one)
     assert np.isinf(frame["model.friction_limit"][1::2]).all()
+
+
+def test_show_and_plot_take_parameter_axes(write_config, tmp_path):
+    out = tmp_path / "p.parquet"
+    assert invoke("sweep", write_config(PARAMETERS), "--output", out, "--quiet").exit_code == 0
+    shown = invoke(
+        "show", out, "--rows", "aircraft.mass", "--columns", "model.vertical_load",
+        "--where", "slip_ratio=1", "--where", "friction.mu_static=0.9",
+    )  # fmt: skip
+    assert shown.exit_code == 0, shown.output
+    assert "by aircraft.mass (rows) and model.vertical_load (columns), at " in shown.output
+    assert "friction.mu_static = 0.9, slip_ratio = 1" in shown.output
+    assert "gear  static" in shown.output
+    bad = invoke("show", out, "--where", "model.vertical_load=tyre")
+    assert bad.exit_code == 2 and "it has gear, static" in bad.output
+    figure = tmp_path / "p.png"
+    plotted = invoke("plot", out, "--output", figure, "--where", "slip_ratio=1")
+    assert plotted.exit_code == 0, plotted.output
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    too_many = invoke("plot", out, "--output", figure)
+    assert too_many.exit_code == 2 and "4 axes vary" in too_many.output

@@ -480,7 +480,8 @@ MAX_SLICES = 20  # slices show prints before it asks for --where
 
 
 def _read_sweep(path):
-    """A sweep file as a DataFrame and its column units; BadInput if it is none."""
+    """A sweep file as a DataFrame, its column units and its axes (slowest
+    first); BadInput if it is none."""
     import pyarrow.parquet as pq
 
     from .grid import AXIS_NAMES
@@ -496,7 +497,9 @@ def _read_sweep(path):
             "history is shown by any Parquet or CSV reader)"
         )
     units = json.loads(metadata.get(b"spinup.units", b"{}"))
-    return table.to_pandas(), units
+    resolved = json.loads(metadata.get(b"spinup.resolved", b"{}"))
+    axes = [a for a in resolved.get("grid_order", AXIS_NAMES) if a in table.column_names]
+    return table.to_pandas(), units, axes
 
 
 def _where(frame, axes, conditions):
@@ -513,15 +516,23 @@ def _where(frame, axes, conditions):
             )
         if axis in fixed:
             raise BadInput(f"--where {condition}: {axis} is fixed twice; give it once")
-        try:
-            value = float(text)
-        except ValueError:
-            raise BadInput(f"--where {condition}: {text!r} is not a number") from None
         present = np.unique(frame[axis].to_numpy())
-        nearest = present[np.argmin(np.abs(present - value))]
-        if not np.isclose(nearest, value, rtol=1e-9, atol=1e-12):
-            listed = ", ".join(f"{v:g}" for v in present[:20])
-            raise BadInput(f"--where {condition}: {axis} has no such value; it has {listed}")
+        if present.dtype.kind not in "fiu":  # a switch: its values are names
+            if text.strip() not in present:
+                listed = ", ".join(str(v) for v in present)
+                raise BadInput(f"--where {condition}: {axis} has no such value; it has {listed}")
+            nearest = text.strip()
+        else:
+            try:
+                value = float(text)
+            except ValueError:
+                raise BadInput(f"--where {condition}: {text!r} is not a number") from None
+            with np.errstate(invalid="ignore"):
+                gaps = np.where(present == value, 0.0, np.abs(present - value))
+            nearest = present[np.argmin(gaps)]
+            if not (nearest == value or np.isclose(nearest, value, rtol=1e-9, atol=1e-12)):
+                listed = ", ".join(f"{v:g}" for v in present[:20])
+                raise BadInput(f"--where {condition}: {axis} has no such value; it has {listed}")
         fixed[axis] = nearest
         frame = frame[frame[axis] == nearest]
     return frame, fixed
@@ -551,11 +562,9 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
 
     Example: spinup show results/table3.parquet --values spinup_time --format .4f
     """
-    from .grid import AXIS_NAMES
     from .storage import label
 
-    frame, units = _read_sweep(parquet_path)
-    axes = [a for a in AXIS_NAMES if a in frame.columns]
+    frame, units, axes = _read_sweep(parquet_path)
     if values not in frame.columns:
         raise BadInput(f"--values {values}: no such column; have {', '.join(frame.columns)}")
     if values in axes:
@@ -640,7 +649,6 @@ def plot(data_path, output, value, conditions):
 
     Example: spinup plot results/table3.parquet --output table3.png
     """
-    from .grid import AXIS_NAMES
 
     output = _writable_target(output, "--output", (".png", ".svg", ".pdf"))
     try:
@@ -655,8 +663,7 @@ def plot(data_path, output, value, conditions):
             raise BadInput("--value and --where are for sweep files; a history is plotted whole")
         plots.save(plots.history_figure(history, HISTORY_UNITS), output)
         return
-    frame, units = _read_sweep(data_path)
-    axes = [a for a in AXIS_NAMES if a in frame.columns]
+    frame, units, axes = _read_sweep(data_path)
     if value not in frame.columns or value in axes:
         numeric = [c for c in frame.columns if c not in axes and frame[c].dtype.kind in "fiu"]
         raise BadInput(f"--value {value}: not a result column; have {', '.join(numeric)}")
@@ -667,6 +674,11 @@ def plot(data_path, output, value, conditions):
     fixed.update({a: frame[a].iloc[0] for a in axes if a not in fixed and a not in varying})
     if not varying:
         raise BadInput(f"{data_path}: no axis varies here; one point is shown by spinup show")
+    if len(varying) > 3:
+        raise BadInput(
+            f"{data_path}: {len(varying)} axes vary ({', '.join(varying)}); a figure shows up "
+            f"to 3: fix the others with --where {varying[0]}=VALUE"
+        )
     if len(varying) == 3 and frame[varying[0]].nunique() > plots.MAX_FACETS:
         raise BadInput(
             f"{data_path}: {frame[varying[0]].nunique()} values of {varying[0]}; choose fewer "

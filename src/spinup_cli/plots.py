@@ -22,6 +22,15 @@ def _titled(fixed, units):
     return ", ".join(label(axis, units, value) for axis, value in fixed.items())
 
 
+def _coordinates(values):
+    """Positions of an axis's values on a heatmap, and tick labels where they
+    are no plain numbers (a switch's names, friction_limit's inf for "none")."""
+    array = values.to_numpy()
+    if array.dtype.kind in "fiu" and np.isfinite(array).all():
+        return array, None
+    return np.arange(len(array)), [str(v) for v in array]
+
+
 def sweep_figure(frame, value, varying, fixed, units):
     """A figure of column ``value`` over the ``varying`` axes (1 to 3, slowest first)."""
     title = label(value, units) + (f" at {_titled(fixed, units)}" if fixed else "")
@@ -44,14 +53,13 @@ def sweep_figure(frame, value, varying, fixed, units):
     low, high = np.nanmin(values), np.nanmax(values)
     for ax, (key, part) in zip(axes[0], panels, strict=True):
         grid = part.pivot_table(index=rows, columns=columns, values=value, aggfunc="first")
-        mesh = ax.pcolormesh(
-            grid.columns.to_numpy(),
-            grid.index.to_numpy(),
-            grid.to_numpy(),
-            shading="nearest",
-            vmin=low,
-            vmax=high,
-        )
+        x, x_ticks = _coordinates(grid.columns)
+        y, y_ticks = _coordinates(grid.index)
+        mesh = ax.pcolormesh(x, y, grid.to_numpy(), shading="nearest", vmin=low, vmax=high)
+        if x_ticks:
+            ax.set_xticks(x, x_ticks)
+        if y_ticks:
+            ax.set_yticks(y, y_ticks)
         ax.set_xlabel(label(columns, units))
         if len(varying) == 3:
             ax.set_title(_titled({varying[0]: key}, units))

@@ -16,6 +16,7 @@ import fcntl
 import hashlib
 import io
 import json
+import numbers
 import os
 import re
 import sys
@@ -159,7 +160,8 @@ def label(name, units, value=None):
     """
     unit = units.get(name, "-")
     if value is not None:
-        return f"{name} = {value:g}" + ("" if unit == "-" else f" {unit}")
+        shown = f"{value:g}" if isinstance(value, numbers.Number) else str(value)
+        return f"{name} = {shown}" + ("" if unit == "-" else f" {unit}")
     return name if unit == "-" else f"{name} [{unit}]"
 
 
