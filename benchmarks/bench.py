@@ -255,6 +255,37 @@ def dask_sweep(config, out):
         )
 
 
+PARAMETER_POINTS = 4096
+# The same landings (a static wheel at 75.6 m/s and 2 m/s; at these settings
+# every one takes its 2000 steps of max_step), the mass given two ways: one
+# value for the whole grid, or a parameter axis, fastest, so that every lane
+# of every batch has a mass of its own (core.lanes).
+FIXED_MASS = f"[sweep]\nslip_ratio = {{ start = 0.9, stop = 1.0, num = {PARAMETER_POINTS} }}\n"
+MASS_AXIS = (
+    "[sweep]\nslip_ratio = 1.0\n"
+    f'"aircraft.mass" = {{ start = 2.0e5, stop = 2.95743e5, num = {PARAMETER_POINTS} }}\n'
+)
+
+
+def parameter_costs(repeats=5):
+    """Per-landing seconds of the batched kernel (width 64, one core), in turns:
+    ``(without parameter axes, every lane a mass of its own, their steps)``."""
+    timed = {}
+    for text in (FIXED_MASS, MASS_AXIS):
+        config = parse_config(text)
+        problem, grid = Problem.from_config(config), Grid.from_config(config)
+        points = grid.points()
+        steps = solve_points(problem, points)["steps"].mean()  # compiles, if need be
+        timed[text] = (problem, points, steps, [])
+    for _ in range(repeats):
+        for problem, points, _, times in timed.values():
+            start = time.perf_counter()
+            solve_points(problem, points)
+            times.append((time.perf_counter() - start) / PARAMETER_POINTS)
+    (fixed, axis) = (min(timed[t][3]) for t in (FIXED_MASS, MASS_AXIS))
+    return fixed, axis, timed[FIXED_MASS][2], timed[MASS_AXIS][2]
+
+
 def sweep_config(folder, points):
     side = round(points**0.5)
     path = Path(folder) / "bench.toml"
@@ -291,6 +322,9 @@ def main():
     if vector_width() != "LLVM's default":
         narrow = kernel_in_child(paper_text, SPINUP_PREFER_512_BIT="0")
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
+    fixed_mass, mass_axis, fixed_steps, axis_steps = parameter_costs()
+    rows.append(("(f) batched kernel, width 64, static wheels, one mass", fixed_mass))
+    rows.append(("(f) the same, aircraft.mass a parameter axis, every lane its own", mass_axis))
     if aot.status() == "built":
         jitted = kernel_in_child(paper_text, SPINUP_AOT="0")
         rows.append(("(c) batched kernel, width 64, from numba's cache (SPINUP_AOT=0)", jitted))
@@ -348,6 +382,10 @@ def main():
         f"- batched kernel (width {best_width}) over scipy RK45, one core: "
         f"{t_scipy / t_batch:.0f}x",
         f"- batched kernel over the one-landing kernel: {t_one / t_batch:.2f}x",
+        f"- a parameter axis fastest (aircraft.mass, every lane of a batch its own, "
+        f"{PARAMETER_POINTS} landings) over one mass for the grid: "
+        f"{mass_axis / fixed_mass:.3f}x per landing ({axis_steps:.0f} and {fixed_steps:.0f} "
+        "steps a landing; best of 5 alternating passes)",
         f"- the bare kernel in 2 processes at once over 1 process: "
         f"{alone / together:.2f}x (what the 2 cores give the bare kernel)",
         f"- `spinup sweep`, 2 workers over 1 worker, end to end: {sweeps[1] / sweeps[2]:.2f}x "
