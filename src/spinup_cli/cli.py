@@ -279,7 +279,7 @@ def check(config_path, overrides, points):
     """
     import numpy as np
 
-    from .config import axis_at
+    from .config import SWITCH_AXES, axis_at
     from .grid import Grid
     from .landing import column_unit, output_columns
     from .parameters import DERIVED_UNITS, derived_values, validity_warnings
@@ -308,6 +308,8 @@ def check(config_path, overrides, points):
         ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
         unit = column_unit(name)
         span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
+        if name in SWITCH_AXES:  # names, not a span
+            span = ", ".join(str(v) for v in values)
         click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
     listed = grid.points(0, points)
     for i in range(len(listed["slip_ratio"])):

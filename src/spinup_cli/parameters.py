@@ -85,24 +85,49 @@ def bottoming_load(values):
     return values["tire.vertical_stiffness"] * (values["tire.radius"] - values["rim.radius"])
 
 
+# Which end of a parameter axis loads the tire hardest against its section.
+_WORST_END = {
+    "aircraft.mass": max,
+    "aircraft.gravity": max,
+    "aircraft.main_gear_wheels": min,
+    "aircraft.gear_damping": max,
+    "aircraft.gear_stiffness": max,
+    "tire.vertical_stiffness": min,
+    "tire.radius": min,
+    "rim.radius": max,
+}
+
+
 def validity_warnings(config):
     """Sentences on where the config takes the model past its validity.
 
     The static load, and the touchdown load (eq. 2 at z = 0 with the grid's
     largest sink rate, or the static load for vertical_load = "static"),
-    against :func:`bottoming_load`. Warnings, not errors: the paper's own
-    baseline touches down past it.
+    against :func:`bottoming_load`, at the grid's worst end of each parameter
+    axis. Warnings, not errors: the paper's own baseline touches down past it.
     """
-    a, t, r = config.aircraft, config.tire, config.rim
-    limit = bottoming_load(parameter_values(config))
-    section = t.radius - r.radius
-    static = gear.static_tire_load(a.mass, a.gravity, a.main_gear_wheels)
+    values = parameter_values(config)
+    worst = {}
+    for name, axis in config.parameter_axes.items():
+        if name in _WORST_END:
+            worst[name] = _WORST_END[name](axis_extremes(axis))
+    values.update(worst)
+    loads = config.parameter_axes.get("model.vertical_load", (config.model.vertical_load,))
+    mass, gravity = values["aircraft.mass"], values["aircraft.gravity"]
+    wheels, stiffness = values["aircraft.main_gear_wheels"], values["tire.vertical_stiffness"]
+    radius, rim = values["tire.radius"], values["rim.radius"]
+    limit = bottoming_load(values)
+    section = radius - rim
+    static = gear.static_tire_load(mass, gravity, wheels)
     sink = axis_extremes(config.axis("sink_rate"))[1]
-    if config.model.vertical_load == "gear":
-        strut = gear.strut_force(0.0, sink, a.gear_stiffness, a.gear_damping)
-        touchdown = gear.tire_load(strut, a.main_gear_wheels)
+    if "gear" in loads:
+        strut = gear.strut_force(
+            0.0, sink, values["aircraft.gear_stiffness"], values["aircraft.gear_damping"]
+        )
+        touchdown = max(gear.tire_load(strut, wheels), static if "static" in loads else 0.0)
     else:
         touchdown = static
+    at = ", at " + ", ".join(f"{name} = {value:g}" for name, value in worst.items()) if worst else ""
     said = []
     for what, load in (
         ("static load m g / n", static),
@@ -110,10 +135,10 @@ def validity_warnings(config):
     ):
         if load > limit:
             said.append(
-                f"the {what} ({load:.4g} N) deflects the tire by "
-                f"{load / t.vertical_stiffness:.3g} m, "
-                f"more than its section of {section:.3g} m (tire.radius {t.radius:g} m less "
-                f"rim.radius {r.radius:g} m): the tire would bottom on the rim, which the model "
+                f"the {what} ({load:.4g} N{at}) deflects the tire by "
+                f"{load / stiffness:.3g} m, "
+                f"more than its section of {section:.3g} m (tire.radius {radius:g} m less "
+                f"rim.radius {rim:g} m): the tire would bottom on the rim, which the model "
                 "does not know; such points are marked tire_bottomed"
             )
     return said
