@@ -127,7 +127,8 @@ def validity_warnings(config):
         touchdown = max(gear.tire_load(strut, wheels), static if "static" in loads else 0.0)
     else:
         touchdown = static
-    at = ", at " + ", ".join(f"{name} = {value:g}" for name, value in worst.items()) if worst else ""
+    at = ", ".join(f"{name} = {value:g}" for name, value in worst.items())
+    at = f", at {at}" if at else ""
     said = []
     for what, load in (
         ("static load m g / n", static),
