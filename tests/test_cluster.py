@@ -274,3 +274,18 @@ def test_mismatched_workers_are_refused_before_anything_runs(cluster, reference,
             client.run(exec, pretend.format(__import__("spinup_cli").__version__), {})
     assert "2 of 2 Dask workers run a different installation" in message
     assert "spinup_cli 9.9.9" in message
+
+
+def test_a_parameter_sweep_on_the_cluster_is_the_local_file(cluster, tmp_path):
+    config = tmp_path / "parameters.toml"
+    config.write_text(
+        '[solver]\nmax_step = 2e-3\n[sweep]\n"friction.mu_static" = [0.9, 0.6]\n'
+        '"aircraft.mass" = { start = 2.0e5, stop = 3.0e5, num = 70 }\n'
+        '"model.wear_slip" = ["abs", "signed"]\n'
+    )
+    local, remote = tmp_path / "local.parquet", tmp_path / "remote.parquet"
+    assert invoke("sweep", config, "--output", local, "--quiet").exit_code == 0
+    scheduler = ("--scheduler", cluster.scheduler_address)
+    result = invoke("sweep", config, "--output", remote, *scheduler)
+    assert result.exit_code == 0, result.output
+    assert remote.read_bytes() == local.read_bytes()

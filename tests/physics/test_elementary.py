@@ -85,3 +85,18 @@ def test_overflow_and_underflow_thresholds_as_libm():
     assert np.array_equal(out == 0.0, expected == 0.0)
     normal = np.isfinite(expected) & (expected > 1e-300)
     assert ulps(out[normal], expected[normal]).max() <= 1.0
+
+
+@pytest.mark.skipif(
+    not __import__("platform").machine().lower().startswith(("x86", "amd64")),
+    reason="x86 instruction names",
+)
+def test_the_compiled_loop_converts_no_float_to_an_integer(samples):
+    # Without AVX-512 such a conversion has no vector instruction: LLVM then
+    # takes the loop's lanes one at a time (70 % of the right-hand side's cost
+    # on an AVX2 CPU), so exp keeps its exponent a float.
+    compiled_exp(samples, np.empty_like(samples))
+    assembly = "\n".join(compiled_exp.inspect_asm().values())
+    for conversion in ("cvttsd2si", "cvtsd2si", "cvttpd2dq", "cvtpd2dq", "cvttpd2qq"):
+        assert conversion not in assembly, conversion
+    assert "vroundpd" in assembly or "vrndscalepd" in assembly  # the floor, vectorised

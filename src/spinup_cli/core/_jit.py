@@ -12,6 +12,7 @@ from .target import prefer_512_bit_vectors
 prefer_512_bit_vectors()
 
 import numba  # noqa: E402 - after the vector width is chosen
+import numpy as np  # noqa: E402
 from llvmlite import ir  # noqa: E402
 from numba.extending import intrinsic, overload, register_jitable  # noqa: E402
 
@@ -66,11 +67,35 @@ def _float_from_bits(typingctx, bits):
     return numba.float64(numba.int64), codegen
 
 
+@intrinsic
+def _bits_of_float(typingctx, value):
+    """The int64 whose bits are those of the float64 ``value``."""
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.IntType(64))
+
+    return numba.int64(numba.float64), codegen
+
+
+# 1.5 * 2^52: added to a whole number |k| < 2^51, it leaves k in the low bits
+# of the sum's representation, with no float-to-integer conversion.
+_SHIFTER = 6755399441055744.0
+
+
+@overload(elementary.whole_floor, inline="always")
+def _whole_floor(x):
+    def build(x):
+        return np.floor(x)
+
+    return build
+
+
 @overload(elementary.power_of_two, inline="always")
 def _power_of_two(k):
-    # A bit cast instead of libm's ldexp, which would stop vectorisation.
+    # Bit casts instead of libm's ldexp, which would stop vectorisation.
     def build(k):
-        return _float_from_bits((k + 1023) << 52)
+        whole = _bits_of_float(k + _SHIFTER) - _bits_of_float(_SHIFTER)
+        return _float_from_bits((whole + 1023) << 52)
 
     return build
 

@@ -28,16 +28,23 @@ P4 = -1.65339022054652515390e-06
 P5 = 4.13813679705723846039e-08
 
 
+def whole_floor(x):
+    """``floor(x)`` as a float [-]: compiled, a vector instruction (no integer)."""
+    return float(math.floor(x))
+
+
 def power_of_two(k):
-    """``2^k`` [-] for an integer ``-1022 <= k <= 1023``."""
-    return math.ldexp(1.0, k)
+    """``2^k`` [-] for a float ``k`` holding a whole number, ``-1022 <= k <= 1023``."""
+    return math.ldexp(1.0, int(k))
 
 
 def exp(x):
     """``e^x`` [-] within 1 ulp of libm; inf and 0 where libm overflows and underflows; NaN kept."""
     safe = x if x == x else 0.0  # NaN: compute on 0, return x at the end
     clamped = min(max(safe, LOWEST), HIGHEST)
-    k = math.floor(clamped * LOG2E + 0.5)
+    # k stays a float: converting a vector of floats to integers is one lane
+    # at a time without AVX-512, and cost 70 % of the right-hand side on AVX2.
+    k = whole_floor(clamped * LOG2E + 0.5)
     hi = clamped - k * LN2_HI
     lo = k * LN2_LO
     r = hi - lo
@@ -45,6 +52,6 @@ def exp(x):
     c = r - r2 * (P1 + r2 * (P2 + r2 * (P3 + r2 * (P4 + r2 * P5))))
     poly = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi)  # e^r
     # 2^k as two factors, so that each stays a normal number down to 2^-1075.
-    half = k >> 1
+    half = whole_floor(0.5 * k)
     value = poly * power_of_two(half) * power_of_two(k - half)
     return value if x == x else x
