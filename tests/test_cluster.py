@@ -289,3 +289,20 @@ def test_a_parameter_sweep_on_the_cluster_is_the_local_file(cluster, tmp_path):
     result = invoke("sweep", config, "--output", remote, *scheduler)
     assert result.exit_code == 0, result.output
     assert remote.read_bytes() == local.read_bytes()
+
+
+def test_a_campaign_on_the_cluster_is_the_local_file(cluster, tmp_path):
+    config = tmp_path / "campaign.toml"
+    config.write_text(
+        '[solver]\nmax_step = 2e-3\n[campaign]\nlandings = 200\nseed = 3\nsampler = "halton"\n'
+        "[campaign.inputs]\n"
+        'touchdown_speed = { distribution = "normal", mean = 78.0, sd = 4.0, min = 70.0 }\n'
+        '"aircraft.mass" = { distribution = "uniform", min = 2.0e5, max = 2.8e5 }\n'
+        "[campaign.compare]\nslip_ratio = [1.0, 0.0]\n"
+    )
+    local, remote = tmp_path / "local.parquet", tmp_path / "remote.parquet"
+    assert invoke("sweep", config, "--output", local, "--quiet").exit_code == 0
+    scheduler = ("--scheduler", cluster.scheduler_address)
+    result = invoke("sweep", config, "--output", remote, *scheduler)
+    assert result.exit_code == 0, result.output
+    assert remote.read_bytes() == local.read_bytes()

@@ -7,6 +7,7 @@ The Python API beside the command line:
   sink_rate=None, history=False) -> LandingResult``
 - ``sweep(config_or_path, workers=2) -> pandas.DataFrame``
 - ``sweep_to_file(config_or_path, output, resume=False, force=False) -> SweepReport``
+- ``summarize(path_or_frame) -> dict``: the statistics ``spinup summarize`` prints
 
 The heavy modules load on first use, so that ``import spinup_cli`` (and
 ``spinup --help``) stays cheap. No submodule shares a name with these
@@ -25,6 +26,7 @@ _API = {
     "run_landing": "landing",
     "sweep": "orchestration",
     "sweep_to_file": "orchestration",
+    "summarize": "summary",
 }
 
 __all__ = ["__version__", *_API]

@@ -277,11 +277,8 @@ def check(config_path, overrides, points):
 
     Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
     """
-    import numpy as np
-
-    from .config import SWITCH_AXES, axis_at
-    from .grid import Grid
-    from .landing import column_unit, output_columns
+    from .grid import AXIS_NAMES, grid_of
+    from .landing import output_columns
     from .parameters import DERIVED_UNITS, derived_values, validity_warnings
     from .storage import row_bytes
 
@@ -301,19 +298,15 @@ def check(config_path, overrides, points):
     click.echo("[derived]")
     for key, value in derived_values(config).items():
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
-    grid = Grid.from_config(config)
-    shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
-    click.echo(f"[grid] {grid.size} points ({shape})")
-    for (name, values), count in zip(grid.axes.items(), grid.shape, strict=True):
-        ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
-        unit = column_unit(name)
-        span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
-        if name in SWITCH_AXES:  # names, not a span
-            span = ", ".join(str(v) for v in values)
-        click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
+    grid = grid_of(config)
+    if config.campaign is not None:
+        _echo_campaign(config.campaign, grid)
+    else:
+        _echo_grid(grid)
     listed = grid.points(0, points)
+    names = [*grid.names, *(n for n in AXIS_NAMES if n not in grid.names)]
     for i in range(len(listed["slip_ratio"])):
-        values = " ".join(f"{name}={_axis_value(listed[name][i])}" for name in grid.names)
+        values = " ".join(f"{name}={_axis_value(listed[name][i])}" for name in names)
         click.echo(f"  {i}: {values}")
     if grid.size > points:
         click.echo(f"  ... {grid.size - points} more")
@@ -326,8 +319,43 @@ def check(config_path, overrides, points):
     click.echo(f"[cost] run time: {estimate}")
     size = grid.size * row_bytes(output_columns(config))
     click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
-    for warning in validity_warnings(config):
+    # A campaign's loads scatter with its inputs: its rows say which bottomed.
+    for warning in validity_warnings(config) if config.campaign is None else ():
         _say(f"warning: {warning}")
+
+
+def _echo_campaign(spec, campaign):
+    from .campaign import describe
+    from .landing import column_unit
+
+    levels = len(campaign.levels)
+    click.echo(
+        f"[campaign] {campaign.size} rows ({spec.landings} landings x {levels} compare "
+        f"level{'s' if levels > 1 else ''}), sampler {spec.sampler}, seed {spec.seed}"
+    )
+    for name, value in spec.inputs.items():
+        click.echo(f"  {name} [{column_unit(name)}]: {describe(value)}")
+    if spec.compare:
+        key, values = spec.compare
+        listed = ", ".join(_axis_value(v) for v in values)
+        click.echo(f"  compare {key} [{column_unit(key)}]: {listed}")
+
+
+def _echo_grid(grid):
+    import numpy as np
+
+    from .config import SWITCH_AXES, axis_at
+    from .landing import column_unit
+
+    shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
+    click.echo(f"[grid] {grid.size} points ({shape})")
+    for (name, values), count in zip(grid.axes.items(), grid.shape, strict=True):
+        ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
+        unit = column_unit(name)
+        span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
+        if name in SWITCH_AXES:  # names, not a span
+            span = ", ".join(str(v) for v in values)
+        click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
 
 
 def _axis_value(value):
@@ -396,12 +424,15 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     """
     backend = _backend(workers, scheduler, scheduler_file)
     config = _load(config_path, overrides)
-    if config.sweep is None:
-        raise BadInput(f"{config_path}: [sweep] is missing; add it with the axes to sweep")
+    if config.sweep is None and config.campaign is None:
+        raise BadInput(
+            f"{config_path}: [sweep] is missing; add it with the axes to sweep "
+            "(or a [campaign] of sampled landings)"
+        )
     if resume and force:
         raise BadInput("--resume and --force exclude each other; choose one")
     output = Path(output if output is not None else config.output.path)
-    from .grid import Grid
+    from .grid import grid_of
     from .progress import meter
     from .storage import output_problem
 
@@ -411,7 +442,7 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
         raise BadInput(f"{option} {output}: {problem}")
     from .orchestration import SweepError, SweepIncomplete, SweepInterrupted, sweep_to_file
 
-    progress = meter(Grid.from_config(config).size, quiet=quiet)
+    progress = meter(grid_of(config).size, quiet=quiet)
     try:
         with _interruptible():
             report = sweep_to_file(
@@ -611,6 +642,35 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
         click.echo(table.to_string(float_format=lambda x: format(x, fmt)))
         if len(groups) > 1:
             click.echo()
+
+
+@main.command()
+@click.argument(
+    "parquet_path",
+    metavar="FILE.parquet",
+    type=click.Path(exists=True, dir_okay=False, path_type=Path),
+)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead.")
+def summarize(parquet_path, as_json):
+    """Statistics of a campaign or sweep file, as Markdown tables.
+
+    A campaign: per compare level, the landings, failures, and each result
+    column's mean with its 95 % confidence interval, sd and 5/50/95/99th
+    percentiles, and the mean wear relative to the first level's, with a 95 %
+    interval from the paired landings. A grid sweep: each result column's
+    range and where its extremes lie.
+
+    Example: spinup summarize results/campaign.parquet > results/CAMPAIGN.md
+    """
+    from .summary import as_markdown, strict_json
+    from .summary import summarize as statistics
+
+    _read_sweep(parquet_path)  # a sweep file, or exit 2 saying what it is not
+    summary = statistics(parquet_path)
+    if as_json:
+        click.echo(json.dumps(strict_json(summary), indent=2, allow_nan=False))
+    else:
+        click.echo(as_markdown(summary, f"Summary of {parquet_path.name}"), nl=False)
 
 
 def _read_history(path):

@@ -322,6 +322,7 @@ class Config(_Table):
     _source: str | None = PrivateAttr(None)  # the file it was read from, if any
     _overrides: tuple = PrivateAttr(())  # the --set KEY=VALUE applied over it
     _parameters: dict = PrivateAttr(default_factory=dict)  # parameter axes of [sweep]
+    _campaign: Any = PrivateAttr(None)  # the [campaign], a CampaignSpec
 
     @model_validator(mode="after")
     def _physically_possible(self):
@@ -372,6 +373,19 @@ class Config(_Table):
         values (a tuple, or an :class:`AxisRange`). Empty without any."""
         return dict(self._parameters)
 
+    @property
+    def campaign(self):
+        """The [campaign] (a :class:`CampaignSpec`), or None for a grid."""
+        return self._campaign
+
+    @property
+    def varied(self):
+        """The dotted names of the parameters its rows vary: parameter axes, or
+        a campaign's parameter inputs and compare key."""
+        if self._campaign is not None:
+            return tuple(n for n in self._campaign.names if n not in AXES)
+        return tuple(self._parameters)
+
     def axis(self, name):
         """The values of grid axis ``name``: from [sweep], else the [landing] point.
 
@@ -390,6 +404,9 @@ class Config(_Table):
         }
         if self._parameters:  # the grid's order, which sorted keys would lose
             data["grid_order"] = list(axes)
+        if self._campaign is not None:
+            data.pop("sweep")
+            data["campaign"] = self._campaign.as_data()
         return data
 
     def digest(self):
@@ -624,6 +641,279 @@ def _check_corners(config, data, axes, text, source):
         )
 
 
+SAMPLERS = ("random", "sobol", "halton", "lhs")
+# Each distribution's parameters: (required, optional). min and max truncate
+# the continuous ones that do not have them as parameters.
+DISTRIBUTIONS = {
+    "normal": (("mean", "sd"), ("min", "max")),
+    "lognormal": (("median", "sigma"), ("min", "max")),
+    "uniform": (("min", "max"), ()),
+    "triangular": (("min", "mode", "max"), ()),
+    "weibull": (("shape", "scale"), ("min", "max")),
+    "choice": (("values",), ("weights",)),
+    "empirical": (("path", "column"), ()),
+}
+# Where each continuous kind reaches without truncation: (lowest, highest).
+_SUPPORT = {
+    "normal": (-math.inf, math.inf),
+    "lognormal": (0.0, math.inf),
+    "weibull": (0.0, math.inf),
+}
+
+
+@dataclass(frozen=True)
+class CampaignSpec:
+    """A validated [campaign]: inputs are name -> campaign.Distribution or a number."""
+
+    landings: int
+    seed: int
+    sampler: str
+    inputs: dict
+    compare: tuple  # (key, levels) or ()
+
+    @property
+    def names(self):
+        return (*self.inputs, *self.compare[:1])
+
+    def as_data(self):
+        from .campaign import Distribution
+
+        inputs = {}
+        for name, value in self.inputs.items():
+            if isinstance(value, Distribution):
+                entry = {"distribution": value.kind, **dict(value.parameters)}
+                if value.kind == "choice":
+                    entry["values"] = list(value.values)
+                    if value.weights:
+                        entry["weights"] = list(value.weights)
+                if value.kind == "empirical":  # the data, not only its file name
+                    digest = hashlib.sha256(np.asarray(value.values, dtype=np.float64).tobytes())
+                    entry["values_sha256"] = digest.hexdigest()
+                inputs[name] = entry
+            else:
+                inputs[name] = value
+        data = {
+            "landings": self.landings,
+            "seed": self.seed,
+            "sampler": self.sampler,
+            "inputs": inputs,
+        }
+        if self.compare:
+            data["compare"] = {self.compare[0]: list(self.compare[1])}
+        return data
+
+
+def _key_check(name, data, text, source):
+    """check(value) for a landing axis or a parameter, as [sweep] validates it."""
+    if name in AXES:
+        return lambda value: check_axis_value(name, value)
+    return _parameter_check(name, data, text, source)
+
+
+def _number_of(spec, key):
+    value = spec.get(key)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ValueError(f"{key} must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _distribution(name, spec, check, base):
+    """A validated campaign.Distribution from its TOML table."""
+    from .campaign import Distribution
+
+    kind = spec.get("distribution")
+    if kind not in DISTRIBUTIONS:
+        raise ValueError(f"distribution must be one of {', '.join(DISTRIBUTIONS)}, got {kind!r}")
+    required, optional = DISTRIBUTIONS[kind]
+    given = set(spec) - {"distribution"}
+    unknown = given - set(required) - set(optional)
+    if unknown:
+        raise ValueError(
+            f"a {kind} distribution takes {', '.join((*required, *optional))}; "
+            f"unknown: {', '.join(sorted(unknown))}"
+        )
+    missing = [key for key in required if key not in spec]
+    if missing:
+        raise ValueError(f"a {kind} distribution needs {', '.join(missing)}")
+    if kind == "choice":
+        values = spec["values"]
+        if not isinstance(values, list) or not values:
+            raise ValueError("values must be a non-empty list")
+        values = tuple(check(v) for v in values)
+        weights = spec.get("weights", [])
+        if "weights" in spec:
+            if not isinstance(weights, list) or len(weights) != len(values):
+                raise ValueError(f"weights must be a list of {len(values)} numbers, one per value")
+            weights = [_number_of({"weights": w}, "weights") for w in weights]
+            if min(weights) < 0 or sum(weights) <= 0:
+                raise ValueError("weights must be >= 0 and not all 0")
+        return Distribution(kind, (), values, tuple(weights))
+    if kind == "empirical":
+        values = _empirical_values(spec, base)
+        check(float(values.min()))
+        check(float(values.max()))
+        return Distribution(kind, (("path", spec["path"]), ("column", spec["column"])), values)
+    numbers = {key: _number_of(spec, key) for key in (*required, *optional) if key in spec}
+    for key in ("sd", "sigma", "shape", "scale", "median"):
+        if key in numbers and numbers[key] <= 0:
+            raise ValueError(f"{key} must be > 0, got {numbers[key]:g}")
+    if "min" in numbers and "max" in numbers and numbers["min"] >= numbers["max"]:
+        raise ValueError(f"min ({numbers['min']:g}) must be below max ({numbers['max']:g})")
+    if kind == "triangular" and not numbers["min"] <= numbers["mode"] <= numbers["max"]:
+        raise ValueError("mode must lie between min and max")
+    parameters = tuple((key, numbers[key]) for key in spec if key in numbers)
+    distribution = Distribution(kind, parameters)
+    low, high = _SUPPORT.get(kind, (numbers.get("min"), numbers.get("max")))
+    low, high = max(low, numbers.get("min", low)), min(high, numbers.get("max", high))
+    for end, side, far in ((low, "min", -1e300), (high, "max", 1e300)):
+        if math.isinf(end):
+            try:
+                check(far)
+            except ValueError:
+                raise ValueError(
+                    f"a {kind} distribution reaches {end:g}, where {name} is not valid: give {side}"
+                ) from None
+        elif end == 0.0 and side == "min" and kind in _SUPPORT:
+            check(5e-324)  # the support's open end: values above it
+        else:
+            check(end)
+    window = distribution.window()
+    if not window[1] > window[0]:
+        raise ValueError(
+            "min and max leave no probability to draw from: widen them towards the "
+            "distribution's centre"
+        )
+    return distribution
+
+
+def _empirical_values(spec, base):
+    """The numbers of an empirical input's file column; a path is relative to the config."""
+    path = Path(spec["path"])
+    if not path.is_absolute() and base is not None:
+        path = Path(base).parent / path
+    try:
+        if path.suffix.lower() == ".parquet":
+            import pyarrow.parquet as pq
+
+            table = pq.read_table(path)
+            names = table.column_names
+            column = table.column(spec["column"]).to_numpy() if spec["column"] in names else None
+        else:
+            import csv
+
+            with path.open(newline="") as handle:
+                rows = list(csv.DictReader(handle))
+            names = list(rows[0]) if rows else []
+            column = [row[spec["column"]] for row in rows] if spec["column"] in names else None
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"cannot read {path}: {exc}") from None
+    if column is None:
+        raise ValueError(f"{path} has no column {spec['column']!r}; it has {', '.join(names)}")
+    try:
+        values = np.asarray(column, dtype=np.float64)
+    except ValueError:
+        raise ValueError(f"column {spec['column']!r} of {path} is not all numbers") from None
+    if values.size == 0 or not np.isfinite(values).all():
+        raise ValueError(f"column {spec['column']!r} of {path} is empty or not all finite")
+    return values
+
+
+def _campaign(raw, data, text, source, given):
+    """Validate [campaign] into a :class:`CampaignSpec`; raise ConfigError."""
+    if not isinstance(raw, dict):
+        raise ConfigError(source, "campaign", "must be a table", _find_line(text, "campaign", None))
+
+    def fail(where, message, table="campaign", key=None):
+        line = None
+        if key is not None:
+            line = next(
+                (
+                    found
+                    for written in (f'"{key}"', key)
+                    if (found := _find_line(text, table, written)) is not None
+                ),
+                None,
+            )
+        return ConfigError(source, where, message, line or _find_line(text, table, None))
+
+    unknown = set(raw) - {"landings", "seed", "sampler", "inputs", "compare"}
+    if unknown:
+        key = sorted(unknown)[0]
+        raise fail(
+            f"campaign.{key}",
+            "unknown key in [campaign]; valid: landings, seed, sampler, inputs, compare",
+            key=key,
+        )
+    landings = raw.get("landings")
+    if isinstance(landings, bool) or not isinstance(landings, int) or landings < 1:
+        raise fail("campaign.landings", f"must be a whole number >= 1, got {landings!r}",
+                   key="landings")  # fmt: skip
+    seed = raw.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise fail("campaign.seed", f"must be a whole number >= 0, got {seed!r}", key="seed")
+    sampler = raw.get("sampler", "random")
+    if sampler not in SAMPLERS:
+        raise fail(
+            "campaign.sampler", f"must be one of {', '.join(SAMPLERS)}, got {sampler!r}",
+            key="sampler",
+        )  # fmt: skip
+    inputs = {}
+    raw_inputs = raw.get("inputs", {})
+    if not isinstance(raw_inputs, dict):
+        raise fail("campaign.inputs", "must be a table of inputs")
+    for name, spec in _flatten(raw_inputs):
+        where = f'campaign.inputs."{name}"'
+        if name not in AXES and name not in PARAMETERS:
+            raise fail(where, _not_sweepable(name), "campaign.inputs", name)
+        check = _key_check(name, data, text, source)
+        try:
+            if isinstance(spec, dict):
+                inputs[name] = _distribution(name, spec, check, source)
+            else:
+                inputs[name] = check(spec)
+        except ValueError as exc:
+            raise fail(where, str(exc), "campaign.inputs", name) from None
+    compare = ()
+    raw_compare = raw.get("compare")
+    if raw_compare is not None:
+        pairs = _flatten(raw_compare) if isinstance(raw_compare, dict) else []
+        if len(pairs) != 1:
+            raise fail("campaign.compare", "give exactly one key, its levels a list",
+                       "campaign.compare")  # fmt: skip
+        ((key, levels),) = pairs
+        where = f'campaign.compare."{key}"'
+        if key not in AXES and key not in PARAMETERS:
+            raise fail(where, _not_sweepable(key), "campaign.compare", key)
+        if key in inputs:
+            raise fail(
+                where,
+                "is also an input; a compare key is run at each of its levels for every "
+                "landing, so it cannot be sampled too",
+                "campaign.compare",
+                key,
+            )
+        if not isinstance(levels, list):
+            raise fail(where, "give its levels as a list", "campaign.compare", key)
+        try:
+            levels = _axis_values(key, levels, _key_check(key, data, text, source), False)
+        except ValueError as exc:
+            raise fail(where, str(exc), "campaign.compare", key) from None
+        compare = (key, levels)
+    return CampaignSpec(landings, seed, sampler, inputs, compare)
+
+
+def _flatten(table):
+    """(dotted name, value) pairs of a TOML table whose keys may be dotted unquoted."""
+    pairs = []
+    for key, value in table.items():
+        nested = isinstance(value, dict) and "distribution" not in value
+        if nested and key in Config.model_fields and key not in AXES:
+            pairs += [(f"{key}.{sub}", v) for sub, v in value.items()]
+        else:
+            pairs.append((key, value))
+    return pairs
+
+
 def parse_override(override):
     """``KEY=VALUE`` of ``--set`` as ``(table, key, value)``; raise ConfigError.
 
@@ -676,10 +966,20 @@ def parse_config(text, source="<config>", overrides=()):
         raise ConfigError(source, None, f"not valid TOML: {exc}") from None
     data, given = apply_overrides(data, overrides)
     data, parameters = _split_sweep(data)
+    raw_campaign = data.pop("campaign", None)
+    if raw_campaign is not None and "sweep" in data:
+        raise ConfigError(
+            source,
+            None,
+            "a config has [sweep] (a grid) or [campaign] (sampled landings), not both",
+            _find_line(text, "campaign", None),
+        )
     try:
         config = Config.model_validate(data)
     except ValidationError as exc:
         raise _describe(exc.errors()[0], text, source, given) from None
+    if raw_campaign is not None:
+        config._campaign = _campaign(raw_campaign, data, text, str(source), given)
     axes = _parameter_axes(parameters, data, text, str(source), given)
     _check_corners(config, data, axes, text, str(source))
     config._text, config._source, config._overrides = text, str(source), tuple(overrides)

@@ -32,6 +32,16 @@ def _compact(name, values):
     return np.asarray(values, dtype=np.float64)
 
 
+def grid_of(config):
+    """The rows a config runs: its :class:`Grid`, or its sampled campaign
+    (:class:`~spinup_cli.campaign.Campaign`), which has the same interface."""
+    if config.campaign is not None:
+        from .campaign import Campaign
+
+        return Campaign.from_config(config)
+    return Grid.from_config(config)
+
+
 @dataclass(frozen=True, eq=False)
 class Grid:
     axes: dict  # axis name -> its values (a numpy array or an AxisRange), grid order

@@ -82,22 +82,33 @@ def output_columns(config):
     """The sweep columns this config produces, in file order: its parameter
     axes first, then those of COLUMN_UNITS (wear_volume only with K and H)."""
     has_volume = config.model.wear_coefficient is not None or any(
-        name in config.parameter_axes for name in ("model.wear_coefficient", "model.hardness")
+        name in config.varied for name in ("model.wear_coefficient", "model.hardness")
     )
     base = [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
-    return [*config.parameter_axes, *base]
+    if config.campaign is None:
+        return [*config.parameter_axes, *base]
+    # A campaign: which landing, its inputs and compare key, then the rest.
+    first = ["landing", *config.campaign.names]
+    return [*first, *(c for c in base if c not in first)]
+
+
+LANDING_UNIT, LANDING_DESCRIPTION = "-", "a campaign's sampled landing, numbered from 0"
 
 
 def column_unit(name):
     """The unit of a sweep column, a parameter axis's included."""
+    if name == "landing":
+        return LANDING_UNIT
     return COLUMN_UNITS[name] if name in COLUMN_UNITS else PARAMETERS[name][0]
 
 
 def column_description(name):
     """What a sweep column holds, a parameter axis's included."""
+    if name == "landing":
+        return LANDING_DESCRIPTION
     if name in COLUMN_DESCRIPTIONS:
         return COLUMN_DESCRIPTIONS[name]
-    return f"parameter axis: {PARAMETERS[name][1]}"
+    return f"parameter: {PARAMETERS[name][1]}"
 
 
 def column_kind(name):
@@ -106,7 +117,7 @@ def column_kind(name):
         return "string"
     if name == "tire_bottomed":
         return "bool"
-    if name in ("steps", "rejected_steps") or name in INTEGER_AXES:
+    if name in ("steps", "rejected_steps", "landing") or name in INTEGER_AXES:
         return "int"
     return "float"
 
@@ -123,9 +134,7 @@ class Problem:
     @classmethod
     def from_config(cls, config):
         values = parameter_values(config)
-        return cls(
-            values, model_from_values(values), solver_settings(config), tuple(config.parameter_axes)
-        )
+        return cls(values, model_from_values(values), solver_settings(config), config.varied)
 
 
 def _switch_groups(points, switches):
@@ -269,7 +278,7 @@ def _columns(problem, points, values, omega0, real, ints):
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
     real[ints[:, 2] != STATUS_OK] = np.nan
-    columns = {name: points[name] for name in problem.parameters}
+    columns = {name: points[name] for name in ("landing", *problem.parameters) if name in points}
     columns.update(
         slip_ratio=points["slip_ratio"],
         touchdown_speed=points["touchdown_speed"],

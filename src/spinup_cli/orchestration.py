@@ -20,7 +20,7 @@ import pyarrow.parquet as pq
 from . import __version__
 from .chunks import BackendUnavailable, ChunkPlan, ChunksLost, LocalProcesses, PendingChunks
 from .config import as_config
-from .grid import Grid
+from .grid import grid_of
 from .landing import Problem, output_columns
 from .progress import Silent
 from .storage import (
@@ -94,7 +94,7 @@ def sweep(config, workers=2, progress=None, backend=None):
 
     config = as_config(config)
     progress = progress or Silent()
-    grid = Grid.from_config(config)
+    grid = grid_of(config)
     plan = ChunkPlan.for_grid(grid)
     problem = Problem.from_config(config)
     backend = backend or LocalProcesses(workers)
@@ -250,7 +250,7 @@ def _remove_folders(made):
 
 
 def _sweep_locked(config, output, resume, force, progress, backend, log, started):
-    grid = Grid.from_config(config)
+    grid = grid_of(config)
     plan = ChunkPlan.for_grid(grid)
     checkpoints, complete = _prepare(config, output, plan, resume, force)
     if complete:

@@ -31,7 +31,13 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from . import __version__
-from .landing import COLUMN_UNITS, column_description, column_kind, column_unit
+from .landing import (
+    COLUMN_UNITS,
+    column_description,
+    column_kind,
+    column_unit,
+    output_columns,
+)
 
 META_PREFIX = "spinup."
 ARROW_TYPES = {"string": pa.string(), "bool": pa.bool_(), "int": pa.int64(), "float": pa.float64()}
@@ -148,7 +154,12 @@ def file_metadata(config, config_text=None):
         "config_hash": config.digest(),
         "version": __version__,
         # The parameter axes' units first: a sweep without any keeps its bytes.
-        "units": json.dumps({**{n: column_unit(n) for n in config.parameter_axes}, **COLUMN_UNITS}),
+        "units": json.dumps(
+            {
+                **{n: column_unit(n) for n in output_columns(config) if n not in COLUMN_UNITS},
+                **COLUMN_UNITS,
+            }
+        ),
     }
     return {META_PREFIX + k: v for k, v in values.items()}
 

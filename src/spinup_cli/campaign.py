@@ -1,0 +1,202 @@
+"""Sampled landing campaigns: the rows a ``[campaign]`` runs, in the grid's interface.
+
+A campaign is ``landings`` sampled touchdowns, each run at every level of an
+optional compare key (paired: the same landing at each level). Its rows are
+landing-major, the compare level fastest. :class:`Campaign` offers what
+:class:`~spinup_cli.grid.Grid` does (``size``, ``points``, ``points_at``,
+``parameters``), so chunks, workers, checkpoints, resume and Dask run it
+unchanged.
+
+The inputs of landing i depend on the config and i alone: uniform numbers
+in (0, 1) per landing and input, from the sampler, mapped through each
+input's inverse CDF (scipy.stats), truncated to ``[min, max]`` by inverse
+CDF on the truncated range. The random sampler draws its numbers in blocks
+of :data:`BLOCK` landings, block b from a generator seeded with (seed, b);
+Sobol' and Halton (scipy.stats.qmc) skip to landing i; a Latin hypercube is
+one design of all the landings, made once per process.
+"""
+
+import functools
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import AXES
+
+BLOCK = 1024  # landings whose random numbers one generator draws
+EDGE = 2.0**-53  # uniforms are kept in [EDGE, 1 - EDGE]: no inverse CDF meets an end
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """One input's distribution, as [campaign.inputs] gives it (validated by config.py)."""
+
+    kind: str  # normal | lognormal | uniform | triangular | weibull | choice | empirical
+    parameters: tuple  # (name, value) pairs, as written
+    values: tuple = ()  # choice and empirical: the values to draw from
+    weights: tuple = ()  # choice: their weights (empty: equal)
+
+    def get(self, name, default=None):
+        return dict(self.parameters).get(name, default)
+
+    def frozen(self):
+        """The scipy.stats distribution of a continuous kind (untruncated)."""
+        from scipy import stats
+
+        get = self.get
+        if self.kind == "normal":
+            return stats.norm(loc=get("mean"), scale=get("sd"))
+        if self.kind == "lognormal":
+            return stats.lognorm(s=get("sigma"), scale=get("median"))
+        if self.kind == "uniform":
+            return stats.uniform(loc=get("min"), scale=get("max") - get("min"))
+        if self.kind == "triangular":
+            low, mode, high = get("min"), get("mode"), get("max")
+            return stats.triang(c=(mode - low) / (high - low), loc=low, scale=high - low)
+        if self.kind == "weibull":
+            return stats.weibull_min(c=get("shape"), scale=get("scale"))
+        raise ValueError(self.kind)
+
+    def window(self):
+        """``(F(min), F(max))``: the part of the CDF the truncation keeps."""
+        dist = self.frozen()
+        low, high = self.get("min"), self.get("max")
+        return (
+            0.0 if low is None else float(dist.cdf(low)),
+            1.0 if high is None else float(dist.cdf(high)),
+        )
+
+    def sample(self, uniforms):
+        """Values at uniform numbers in (0, 1): inverse CDF, or the values' index."""
+        if self.kind == "choice":
+            weights = np.asarray(self.weights or [1.0] * len(self.values), dtype=np.float64)
+            edges = np.cumsum(weights) / weights.sum()
+            index = np.minimum(np.searchsorted(edges, uniforms, side="right"), len(edges) - 1)
+            return np.asarray(self.values, dtype=_dtype(self.values))[index]
+        if self.kind == "empirical":
+            values = np.asarray(self.values, dtype=np.float64)
+            index = np.minimum((uniforms * len(values)).astype(np.int64), len(values) - 1)
+            return values[index]
+        low, high = self.window()
+        return self.frozen().ppf(low + uniforms * (high - low))
+
+
+def _dtype(values):
+    return object if any(isinstance(v, str) for v in values) else np.float64
+
+
+@functools.cache
+def _latin_hypercube(dimensions, seed, landings):
+    from scipy.stats import qmc
+
+    return qmc.LatinHypercube(d=dimensions, seed=seed).random(landings)
+
+
+def uniforms(sampler, seed, dimensions, landings, index):
+    """The uniform numbers of the landings at ``index`` (int64 array): shape (n, dimensions)."""
+    index = np.asarray(index, dtype=np.int64)
+    if dimensions == 0 or index.size == 0:
+        return np.empty((index.size, dimensions))
+    if sampler == "random":
+        out = np.empty((index.size, dimensions))
+        blocks = index // BLOCK
+        for block in np.unique(blocks):
+            rows = blocks == block
+            numbers = np.random.default_rng([seed, int(block)]).random((BLOCK, dimensions))
+            out[rows] = numbers[index[rows] - block * BLOCK]
+    elif sampler == "lhs":
+        out = _latin_hypercube(dimensions, seed, landings)[index]
+    else:
+        from scipy.stats import qmc
+
+        first, last = int(index.min()), int(index.max())
+        engine = (qmc.Sobol if sampler == "sobol" else qmc.Halton)(
+            d=dimensions, scramble=True, seed=seed
+        )
+        if first:
+            engine.fast_forward(first)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # Sobol' balance: n need not be a power of 2
+            out = engine.random(last - first + 1)[index - first]
+    return np.clip(out, EDGE, 1.0 - EDGE)
+
+
+@dataclass(frozen=True, eq=False)
+class Campaign:
+    """The rows of a campaign; the same interface as :class:`~spinup_cli.grid.Grid`."""
+
+    landings: int
+    seed: int
+    sampler: str
+    inputs: dict  # name -> Distribution, or a fixed value
+    compare: tuple  # (key, levels) or ()
+    landing: dict  # the [landing] values of the landing axes
+
+    @classmethod
+    def from_config(cls, config):
+        spec = config.campaign
+        landing = {name: getattr(config.landing, name) for name in AXES}
+        return cls(spec.landings, spec.seed, spec.sampler, spec.inputs, spec.compare, landing)
+
+    @property
+    def levels(self):
+        return self.compare[1] if self.compare else (None,)
+
+    @property
+    def names(self):
+        """The columns that say what each row ran: landing, inputs, compare key."""
+        return ("landing", *self.inputs, *self.compare[:1])
+
+    @property
+    def parameters(self):
+        """The dotted names among the inputs and the compare key (core.lanes)."""
+        return tuple(name for name in self.names[1:] if name not in AXES)
+
+    @property
+    def size(self):
+        return self.landings * len(self.levels)
+
+    @property
+    def shape(self):
+        return (self.landings, len(self.levels))
+
+    def points(self, start=0, stop=None):
+        stop = self.size if stop is None else min(stop, self.size)
+        return self.points_at(np.arange(start, stop, dtype=np.int64))
+
+    def points_at(self, index):
+        """Row values at row indices ``index``: name -> array, the landing axes always."""
+        index = np.asarray(index, dtype=np.int64)
+        landing, level = np.divmod(index, len(self.levels))
+        sampled = [name for name, value in self.inputs.items() if isinstance(value, Distribution)]
+        numbers = uniforms(self.sampler, self.seed, len(sampled), self.landings, landing)
+        points = {"landing": landing}
+        for name, value in self.inputs.items():
+            if isinstance(value, Distribution):
+                points[name] = value.sample(numbers[:, sampled.index(name)])
+            else:
+                points[name] = np.full(index.size, value, dtype=_dtype([value]))
+        if self.compare:
+            key, levels = self.compare
+            points[key] = np.asarray(levels, dtype=_dtype(levels))[level]
+        for name in AXES:
+            points.setdefault(name, np.full(index.size, self.landing[name]))
+        return points
+
+
+def describe(distribution):
+    """A distribution in words, for ``spinup check``."""
+    if not isinstance(distribution, Distribution):
+        return f"fixed at {distribution}"
+    if distribution.kind == "choice":
+        weights = distribution.weights or [1.0] * len(distribution.values)
+        total = math.fsum(weights)
+        return "choice of " + ", ".join(
+            f"{v} ({w / total:.0%})" for v, w in zip(distribution.values, weights, strict=True)
+        )
+    if distribution.kind == "empirical":
+        return f"empirical, {len(distribution.values)} values resampled"
+    written = ", ".join(f"{k} = {v:g}" for k, v in distribution.parameters)
+    return f"{distribution.kind} ({written})"
