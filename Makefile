@@ -47,6 +47,19 @@ SOURCES := $(shell find src -name '*.py')
 results/table%.parquet: configs/table%.toml $(SOURCES) $(STAMP)
 	$(BIN)/spinup sweep $< --output $@ --force --quiet
 
+## campaign: configs/campaign.toml's sampled landings -> results/CAMPAIGN.md and campaign.png
+results/campaign.parquet: configs/campaign.toml $(SOURCES) $(STAMP)
+	$(BIN)/spinup sweep $< --output $@ --force --quiet
+
+results/CAMPAIGN.md: results/campaign.parquet $(SOURCES) $(STAMP)
+	$(BIN)/spinup summarize $< > $@
+
+results/campaign.png: results/campaign.parquet $(SOURCES) $(STAMP)
+	$(BIN)/spinup plot $< --output $@
+
+.PHONY: campaign
+campaign: results/CAMPAIGN.md results/campaign.png
+
 .PHONY: table3
 table3: results/table3.parquet
 	$(BIN)/spinup show $<

@@ -192,6 +192,17 @@ def timed_sweeps(config, folder, worker_counts):
     )
 
 
+def timed_pair(grid, campaign, folder, repeats=3):
+    """Median seconds of `spinup sweep` (2 workers) of a grid and a campaign, in turns."""
+    times = {grid: [], campaign: []}
+    for _ in range(repeats):
+        for config in times:
+            out = Path(folder) / f"{config.stem}.parquet"
+            args = ["sweep", str(config), "--output", str(out), "--force", "--quiet"]
+            times[config].append(run(args))
+    return statistics.median(times[grid]), statistics.median(times[campaign])
+
+
 def tree_memory(pid):
     """Bytes of process ``pid`` and its descendants (Linux /proc): the tree's, and the largest.
 
@@ -286,6 +297,16 @@ def parameter_costs(repeats=5):
     return fixed, axis, timed[FIXED_MASS][2], timed[MASS_AXIS][2]
 
 
+def campaign_config(folder, landings):
+    """configs/campaign.toml's inputs, ``landings`` of them, no compare key."""
+    text = (ROOT / "configs/campaign.toml").read_text()
+    text = text.replace("landings = 20000", f"landings = {landings}")
+    text = text[: text.index("[campaign.compare]")]
+    path = Path(folder) / "campaign.toml"
+    path.write_text(text)
+    return path
+
+
 def sweep_config(folder, points):
     side = round(points**0.5)
     path = Path(folder) / "bench.toml"
@@ -332,6 +353,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         config, points = sweep_config(tmp, SWEEP_POINTS)
         sweeps, inside = timed_sweeps(config, tmp, (1, 2))
+        campaign = campaign_config(tmp, points)
+        grid_vs_campaign = timed_pair(config, campaign, tmp)
         for workers, t in sweeps.items():
             rows.append((f"(d) spinup sweep, {points} points, {workers} worker(s)", t / points))
         on_dask = dask_sweep(config, Path(tmp) / "dask.parquet")
@@ -404,6 +427,11 @@ def main():
             if on_dask is not None
             else ["- Dask not installed: no LocalCluster row"]
         ),
+        f"- a campaign of {points} sampled landings (configs/campaign.toml's inputs, no "
+        f"compare key), 2 workers, over the grid sweep of as many points: "
+        f"{grid_vs_campaign[1] / grid_vs_campaign[0]:.3f}x per landing "
+        f"({grid_vs_campaign[1]:.2f} s and {grid_vs_campaign[0]:.2f} s, medians of 3 "
+        "alternating runs)",
         f"- `spinup sweep configs/large.toml` (1 000 000 points, 2 workers): {large:.1f} s "
         f"end to end, {1e6 / large:.0f} landings/s; peak memory {large_tree / 2**20:.0f} MiB "
         f"for the whole process tree, {large_one / 2**20:.0f} MiB its largest process "

@@ -726,6 +726,18 @@ def plot(data_path, output, value, conditions):
         plots.save(plots.history_figure(history, HISTORY_UNITS), output)
         return
     frame, units, axes = _read_sweep(data_path)
+    if "landing" in frame.columns:  # a campaign: its distributions, per compare level
+        import pyarrow.parquet as pq
+
+        if value not in frame.columns or frame[value].dtype.kind not in "fiu":
+            raise BadInput(f"--value {value}: not a number column of this campaign")
+        if conditions:
+            raise BadInput("--where is for grid sweeps; a campaign is plotted per compare level")
+        metadata = pq.read_schema(data_path).metadata or {}
+        resolved = json.loads(metadata.get(b"spinup.resolved", b"{}"))
+        compare = next(iter(resolved.get("campaign", {}).get("compare", {})), None)
+        plots.save(plots.campaign_figure(frame, value, compare, units), output)
+        return
     if value not in frame.columns or value in axes:
         numeric = [c for c in frame.columns if c not in axes and frame[c].dtype.kind in "fiu"]
         raise BadInput(f"--value {value}: not a result column; have {', '.join(numeric)}")

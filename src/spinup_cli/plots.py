@@ -22,6 +22,28 @@ def _titled(fixed, units):
     return ", ".join(label(axis, units, value) for axis, value in fixed.items())
 
 
+def campaign_figure(frame, value, compare, units):
+    """Histograms of ``value`` over a campaign's landings, one per compare level."""
+    levels = [None] if compare is None else list(dict.fromkeys(frame[compare]))
+    fig, axes = plt.subplots(1, len(levels), figsize=(4.2 * len(levels), 3.6), squeeze=False)
+    for ax, level in zip(axes[0], levels, strict=True):
+        rows = frame if level is None else frame[frame[compare] == level]
+        values = rows.loc[rows["status"] == "ok", value].to_numpy(dtype=float)
+        values = values[np.isfinite(values)]
+        ax.hist(values, bins=40, color="tab:blue", alpha=0.8)
+        if values.size:
+            ax.axvline(values.mean(), color="k", lw=1, label=f"mean {values.mean():.4g}")
+            ax.legend(frameon=False, fontsize=8)
+        ax.set_xlabel(label(value, units))
+        if level is not None:
+            ax.set_title(label(compare, units, level))
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("landings")
+    fig.suptitle(f"{label(value, units)} over {frame['landing'].nunique()} sampled landings")
+    fig.tight_layout()
+    return fig
+
+
 def _coordinates(values):
     """Positions of an axis's values on a heatmap, and tick labels where they
     are no plain numbers (a switch's names, friction_limit's inf for "none")."""

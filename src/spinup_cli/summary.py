@@ -201,8 +201,8 @@ def as_markdown(summary, title):
             first = summary["levels"][0]["level"]
             lines += [
                 "",
-                f"Mean wear relative to {key} = {first}: {relative['ratio']:.4f} "
-                f"(95 % CI {relative['ci95'][0]:.4f} to {relative['ci95'][1]:.4f}, "
+                f"Mean wear relative to {key} = {first}: {relative['ratio']:.4g} "
+                f"(95 % CI {relative['ci95'][0]:.4g} to {relative['ci95'][1]:.4g}, "
                 f"{relative['pairs']} paired landings).",
             ]
         lines.append("")
