@@ -9,7 +9,7 @@ unchanged.
 
 The inputs of landing i depend on the config and i alone: uniform numbers
 in (0, 1) per landing and input, from the sampler, mapped through each
-input's inverse CDF (scipy.stats), truncated to ``[min, max]`` by inverse
+input's inverse CDF (closed forms over scipy.special), truncated to ``[min, max]`` by inverse
 CDF on the truncated range. The random sampler draws its numbers in blocks
 of :data:`BLOCK` landings, block b from a generator seeded with (seed, b);
 Sobol' and Halton (scipy.stats.qmc) skip to landing i; a Latin hypercube is
@@ -41,32 +41,53 @@ class Distribution:
     def get(self, name, default=None):
         return dict(self.parameters).get(name, default)
 
-    def frozen(self):
-        """The scipy.stats distribution of a continuous kind (untruncated)."""
-        from scipy import stats
+    def cdf(self, x):
+        """The untruncated CDF of a continuous kind at ``x`` (a number).
+
+        In the math module (erfc keeps both tails accurate), so that
+        validating a config (``spinup check``) imports no scipy.
+        """
+        get = self.get
+        if self.kind == "normal":
+            return 0.5 * math.erfc(-(x - get("mean")) / (get("sd") * math.sqrt(2.0)))
+        if self.kind == "lognormal":
+            if x <= 0.0:
+                return 0.0
+            return 0.5 * math.erfc(-math.log(x / get("median")) / (get("sigma") * math.sqrt(2.0)))
+        if self.kind == "weibull":
+            return 0.0 if x <= 0.0 else -math.expm1(-((x / get("scale")) ** get("shape")))
+        return min(max((x - get("min")) / (get("max") - get("min")), 0.0), 1.0)  # no truncation
+
+    def ppf(self, p):
+        """The untruncated inverse CDF of a continuous kind at probabilities ``p`` (an array).
+
+        Closed forms over scipy.special's ``ndtri`` (on which scipy.stats's
+        normal is built): importing scipy.stats would cost each worker 0.6 s.
+        """
+        from scipy.special import ndtri
 
         get = self.get
         if self.kind == "normal":
-            return stats.norm(loc=get("mean"), scale=get("sd"))
+            return get("mean") + get("sd") * ndtri(p)
         if self.kind == "lognormal":
-            return stats.lognorm(s=get("sigma"), scale=get("median"))
-        if self.kind == "uniform":
-            return stats.uniform(loc=get("min"), scale=get("max") - get("min"))
-        if self.kind == "triangular":
-            low, mode, high = get("min"), get("mode"), get("max")
-            return stats.triang(c=(mode - low) / (high - low), loc=low, scale=high - low)
+            return get("median") * np.exp(get("sigma") * ndtri(p))
         if self.kind == "weibull":
-            return stats.weibull_min(c=get("shape"), scale=get("scale"))
-        raise ValueError(self.kind)
+            return get("scale") * (-np.log1p(-p)) ** (1.0 / get("shape"))
+        low, high = get("min"), get("max")
+        if self.kind == "uniform":
+            return low + p * (high - low)
+        mode = get("mode")  # triangular
+        split = (mode - low) / (high - low)
+        rising = low + np.sqrt(p * (high - low) * (mode - low))
+        falling = high - np.sqrt((1.0 - p) * (high - low) * (high - mode))
+        return np.where(p < split, rising, falling)
 
     def window(self):
         """``(F(min), F(max))``: the part of the CDF the truncation keeps."""
-        dist = self.frozen()
+        if self.kind in ("uniform", "triangular"):
+            return 0.0, 1.0
         low, high = self.get("min"), self.get("max")
-        return (
-            0.0 if low is None else float(dist.cdf(low)),
-            1.0 if high is None else float(dist.cdf(high)),
-        )
+        return (0.0 if low is None else self.cdf(low)), (1.0 if high is None else self.cdf(high))
 
     def sample(self, uniforms):
         """Values at uniform numbers in (0, 1): inverse CDF, or the values' index."""
@@ -80,7 +101,7 @@ class Distribution:
             index = np.minimum((uniforms * len(values)).astype(np.int64), len(values) - 1)
             return values[index]
         low, high = self.window()
-        return self.frozen().ppf(low + uniforms * (high - low))
+        return self.ppf(low + uniforms * (high - low))
 
 
 def _dtype(values):
@@ -181,6 +202,9 @@ class Campaign:
         if self.compare:
             key, levels = self.compare
             points[key] = np.asarray(levels, dtype=_dtype(levels))[level]
+        if "model.friction_limit" in points:  # "none" is no limit: inf, as in a grid
+            limit = points["model.friction_limit"]
+            points["model.friction_limit"] = np.where(limit == "none", np.inf, limit).astype(float)
         for name in AXES:
             points.setdefault(name, np.full(index.size, self.landing[name]))
         return points

@@ -777,34 +777,13 @@ def _distribution(name, spec, check, base):
             check(5e-324)  # the support's open end: values above it
         else:
             check(end)
-    window = _window(kind, numbers)
+    window = distribution.window()
     if not window[1] > window[0]:
         raise ValueError(
             "min and max leave no probability to draw from: widen them towards the "
             "distribution's centre"
         )
     return distribution
-
-
-def _window(kind, numbers):
-    """``(F(min), F(max))`` in closed form: check (and `spinup check`) need no scipy."""
-
-    def cdf(x):
-        if kind == "normal":
-            return 0.5 * math.erfc(-(x - numbers["mean"]) / (numbers["sd"] * math.sqrt(2.0)))
-        if kind == "lognormal":
-            if x <= 0.0:
-                return 0.0
-            z = math.log(x / numbers["median"]) / numbers["sigma"]
-            return 0.5 * math.erfc(-z / math.sqrt(2.0))
-        if kind == "weibull":
-            return 0.0 if x <= 0.0 else -math.expm1(-((x / numbers["scale"]) ** numbers["shape"]))
-        return 0.0 if x <= numbers["min"] else 1.0 if x >= numbers["max"] else 0.5
-
-    low, high = numbers.get("min"), numbers.get("max")
-    if kind in ("uniform", "triangular"):
-        return 0.0, 1.0
-    return (0.0 if low is None else cdf(low)), (1.0 if high is None else cdf(high))
 
 
 def _empirical_values(spec, base):
