@@ -166,10 +166,9 @@ def _integrate(model, solver, speeds, sinks, omega0, width, abort):
     """The batched kernel on these landings: ``(real, ints)`` as it writes them."""
     from .core.aot import batch_kernel
 
-    if any(isinstance(field, np.ndarray) for field in model):
-        from .core.batch import integrate_points  # a kernel of its own (core.lanes)
-    else:
-        integrate_points = batch_kernel()  # built, compiled or loaded on first use
+    # Built, compiled or loaded on first use; a model with per-landing fields
+    # has a kernel (and a module) of its own (core.lanes).
+    integrate_points = batch_kernel(model)
     n = speeds.shape[0]
     real = np.empty((n, 4))
     ints = np.empty((n, 3), dtype=np.int64)
@@ -266,12 +265,8 @@ def kernels_cached(problem=None):
     numeric = [] if problem is None else [n for n in problem.parameters if n not in SWITCH_AXES]
     if not numeric:
         return True
-    from .core._jit import is_cached
-    from .core.batch import integrate_points
-
     values = {**problem.values, **{name: np.array([problem.values[name]]) for name in numeric}}
-    model = model_from_values(values)
-    return is_cached(integrate_points, (model, (problem.solver,)))
+    return kernel_ready(model_from_values(values))
 
 
 def _columns(problem, points, values, omega0, real, ints):

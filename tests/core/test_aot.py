@@ -125,7 +125,7 @@ def test_sweep_files_are_the_same_from_either_kernel(prebuilt, tmp_path):
 def module_in(monkeypatch, tmp_path):
     """The prebuilt module's place moved into tmp_path."""
     path = tmp_path / "aot-key" / aot.module_path().name
-    monkeypatch.setattr(aot, "module_path", lambda: path)
+    monkeypatch.setattr(aot, "module_path", lambda fields=(): path)
     return path
 
 

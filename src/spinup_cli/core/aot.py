@@ -59,56 +59,82 @@ def build_key():
     return hashlib.sha256(kernel_sources_hash(salt="\n".join(salt)).encode()).hexdigest()[:16]
 
 
-def module_path():
-    """Where the module lives; the failure record goes beside it."""
-    name = MODULE + importlib.machinery.EXTENSION_SUFFIXES[0]
+def varying(model):
+    """The fields of a LandingModel that hold one value per landing (core.lanes).
+
+    Each such set is a kernel of its own, and a module of its own: a
+    parameter sweep loads its kernel without numba too.
+    """
+    if model is None:
+        return ()
+    return tuple(n for n, v in zip(model._fields, model, strict=True) if hasattr(v, "shape"))
+
+
+def _module_name(fields):
+    if not fields:
+        return MODULE
+    return f"{MODULE}_{hashlib.sha256(','.join(fields).encode()).hexdigest()[:12]}"
+
+
+def module_path(fields=()):
+    """Where the module of the kernel for ``fields`` (:func:`varying`) lives;
+    the failure record goes beside it."""
+    name = _module_name(fields) + importlib.machinery.EXTENSION_SUFFIXES[0]
     return cache_root() / f"aot-{build_key()}" / name
 
 
-def status():
+def _failed_path(path, fields):
+    return path.parent / (FAILED if not fields else f"{_module_name(fields)}-{FAILED}")
+
+
+def status(fields=()):
     """``"built"``, ``"failed: <reason>"``, ``"not built"`` or ``"off"``."""
     if not enabled():
         return "off"
-    path = module_path()
+    path = module_path(fields) if fields else module_path()
     if path.exists():
         return "built"
-    failed = path.parent / FAILED
+    failed = _failed_path(path, fields)
     if failed.exists():
         return "failed: " + failed.read_text().strip()
     return "not built"
 
 
-def batch_kernel():
-    """``integrate_points`` of :mod:`.batch`: the prebuilt module's, else numba's.
+def batch_kernel(model=None):
+    """``integrate_points`` of :mod:`.batch` for ``model``'s types: the prebuilt
+    module's, else numba's.
 
+    model: the LandingModel it will be called with (None: one of numbers).
     Builds the module if this machine has none yet (numba compiles the kernel
     first if its cache is cold). Same arguments and results either way, with
     one difference: the prebuilt function takes exactly one solver setting
     (``solvers`` a 1-tuple), as sweeps pass.
     """
+    fields = varying(model)
     with _CHOOSING:
-        if "kernel" not in _KERNEL:
-            _KERNEL["kernel"] = _prebuilt() or _jitted()
-    return _KERNEL["kernel"]
+        if fields not in _KERNEL:
+            _KERNEL[fields] = _prebuilt(fields, model) or _jitted()
+    return _KERNEL[fields]
 
 
-def kernel_ready():
+def kernel_ready(model=None):
     """Whether :func:`batch_kernel` would load, not compile or build."""
-    if _KERNEL:
+    fields = varying(model)
+    if fields in _KERNEL:
         return True
-    state = status()
+    state = status(fields)
     if state == "built":
         return True
     if state == "not built":
         return False
-    return _jit_cached()
+    return _jit_cached(model)
 
 
-def _jit_cached():
+def _jit_cached(model=None):
     from ._jit import is_cached
     from .batch import integrate_points
 
-    return is_cached(integrate_points)
+    return is_cached(integrate_points, None if model is None else (model,))
 
 
 def _jitted():
@@ -117,16 +143,16 @@ def _jitted():
     return integrate_points
 
 
-def _prebuilt():
+def _prebuilt(fields=(), model=None):
     if not enabled():
         return None
-    path = module_path()
-    failed = path.parent / FAILED
+    path = module_path(fields) if fields else module_path()
+    failed = _failed_path(path, fields)
     if not path.exists():
         if failed.exists():
             return None
         try:
-            _build(path)
+            _build(path, _module_name(fields), model)
         except Exception as exc:  # noqa: BLE001 - any failure falls back the same way
             reason = " ".join(f"{type(exc).__name__}: {exc}".split())  # one line
             try:
@@ -137,7 +163,7 @@ def _prebuilt():
             _warn(f"could not be built ({reason})", path.parent)
             return None
     try:
-        spec = importlib.util.spec_from_file_location(MODULE, path)
+        spec = importlib.util.spec_from_file_location(_module_name(fields), path)
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
         return module.integrate_points
@@ -155,8 +181,10 @@ def _warn(what, where):
     )
 
 
-def _build(path):
-    """Compile the extension into a temporary folder, then move it to ``path``.
+def _build(path, name=MODULE, model=None):
+    """Compile the extension ``name`` into a temporary folder, then move it to ``path``.
+
+    model: a LandingModel of the types it will take (None: numbers only).
 
     The move is atomic: processes building at once each write their own
     file, and a reader sees a whole module or none.
@@ -180,7 +208,7 @@ def _build(path):
 
     # Arguments of the types landing.solve_points passes, one solver setting.
     arguments = (
-        LandingModel(*[0.0] * 17, 0, 0, 0),
+        LandingModel(*[0.0] * 17, 0, 0, 0) if model is None else model,
         (SolverSettings(0, *[0.0] * 6, 0),),
         np.zeros(1, dtype=np.int64),  # solver_of
         *[np.zeros(1)] * 3,  # speeds, sinks, omega0s
@@ -194,7 +222,7 @@ def _build(path):
     path.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix="build-", dir=path.parent))
     try:
-        compiler = CC(MODULE, source_module=__name__)
+        compiler = CC(name, source_module=__name__)
         compiler.output_dir = str(scratch)
         compiler.target_cpu = cpu
         compiler.export("integrate_points", signature)(exported)
