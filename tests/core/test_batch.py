@@ -128,3 +128,21 @@ def test_results_do_not_depend_on_the_vector_width(tmp_path):
     if llvm.get_host_cpu_features().get("avx512f"):
         assert wide_features.endswith("-prefer-256-bit")  # the choice did take effect
     assert np.array_equal(wide, narrow)  # bit for bit, NaNs included (compared as integers)
+
+
+def test_results_do_not_depend_on_the_interleave_count(tmp_path):
+    """Two vectors of lanes per loop iteration (core.target.vector_interleave) against one."""
+    code = VECTOR_WIDTH_CHILD.format(here=str(Path(__file__).parent))
+    runs = {}
+    for count in ("1", "2"):
+        out = tmp_path / f"interleave-{count}.npy"
+        subprocess.run(
+            [sys.executable, "-c", code, str(out)],
+            env={**os.environ, "SPINUP_INTERLEAVE": count},
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        runs[count] = np.load(out)
+    assert np.array_equal(runs["1"], runs["2"])  # bit for bit, NaNs included
+    assert len(np.unique(runs["1"][:, 0])) > 100  # the landings differ: the test can fail

@@ -7,9 +7,10 @@ folder named by a hash of every source file the kernels are built from; any
 edit lands in a fresh folder. This must run before any function is decorated.
 """
 
-from .target import prefer_512_bit_vectors
+from .target import interleave_loops, prefer_512_bit_vectors, vector_interleave
 
 prefer_512_bit_vectors()
+interleave_loops()
 
 import numba  # noqa: E402 - after the vector width is chosen
 import numpy as np  # noqa: E402
@@ -19,7 +20,8 @@ from numba.extending import intrinsic, overload, register_jitable  # noqa: E402
 from ..physics import elementary  # noqa: E402
 from .sources import cache_root, kernel_sources_hash  # noqa: E402
 
-CACHE_DIR = cache_root() / f"numba-{kernel_sources_hash(salt=numba.__version__)}"
+_SALT = f"{numba.__version__} interleave={vector_interleave()}"
+CACHE_DIR = cache_root() / f"numba-{kernel_sources_hash(salt=_SALT)}"
 numba.config.CACHE_DIR = str(CACHE_DIR)
 
 # error_model="numpy": a division by zero gives inf/NaN, which the integrator
