@@ -247,3 +247,13 @@ def test_empirical_inputs_are_resampled_from_their_file(write_config, tmp_path):
     missing = inputs.replace("sinks.csv", "nowhere.csv") + 'column = "sink" }\n'
     result = invoke("check", write_config(campaign_text(5, inputs=missing), "m.toml"))
     assert result.exit_code == 2 and "cannot read" in result.output
+
+
+def test_show_refuses_a_campaign_and_plot_draws_its_levels(tmp_path):
+    out = tmp_path / "c.parquet"
+    sweep_to_file(parse_config(campaign_text(40)), out, backend=LocalProcesses(1))
+    shown = invoke("show", out)
+    assert shown.exit_code == 2 and "spinup summarize" in shown.output
+    figure = tmp_path / "c.png"
+    assert invoke("plot", out, "--output", figure).exit_code == 0
+    assert figure.read_bytes()[:4] == b"\x89PNG"

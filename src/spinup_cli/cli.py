@@ -598,6 +598,11 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
     from .storage import label
 
     frame, units, axes = _read_sweep(parquet_path)
+    if "landing" in frame.columns:
+        raise BadInput(
+            f"{parquet_path}: a campaign of sampled landings has no grid to tabulate; "
+            f"spinup summarize {parquet_path} gives its statistics"
+        )
     if values not in frame.columns:
         raise BadInput(f"--values {values}: no such column; have {', '.join(frame.columns)}")
     if values in axes:
