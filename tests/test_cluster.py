@@ -276,30 +276,24 @@ def test_mismatched_workers_are_refused_before_anything_runs(cluster, reference,
     assert "spinup_cli 9.9.9" in message
 
 
-def test_a_parameter_sweep_on_the_cluster_is_the_local_file(cluster, tmp_path):
-    config = tmp_path / "parameters.toml"
-    config.write_text(
-        '[solver]\nmax_step = 2e-3\n[sweep]\n"friction.mu_static" = [0.9, 0.6]\n'
-        '"aircraft.mass" = { start = 2.0e5, stop = 3.0e5, num = 70 }\n'
-        '"model.wear_slip" = ["abs", "signed"]\n'
-    )
-    local, remote = tmp_path / "local.parquet", tmp_path / "remote.parquet"
-    assert invoke("sweep", config, "--output", local, "--quiet").exit_code == 0
-    scheduler = ("--scheduler", cluster.scheduler_address)
-    result = invoke("sweep", config, "--output", remote, *scheduler)
-    assert result.exit_code == 0, result.output
-    assert remote.read_bytes() == local.read_bytes()
+PARAMETER_SWEEP = (
+    '[solver]\nmax_step = 2e-3\n[sweep]\n"friction.mu_static" = [0.9, 0.6]\n'
+    '"aircraft.mass" = { start = 2.0e5, stop = 3.0e5, num = 70 }\n'
+    '"model.wear_slip" = ["abs", "signed"]\n'
+)
+CAMPAIGN = (
+    '[solver]\nmax_step = 2e-3\n[campaign]\nlandings = 200\nseed = 3\nsampler = "halton"\n'
+    "[campaign.inputs]\n"
+    'touchdown_speed = { distribution = "normal", mean = 78.0, sd = 4.0, min = 70.0 }\n'
+    '"aircraft.mass" = { distribution = "uniform", min = 2.0e5, max = 2.8e5 }\n'
+    "[campaign.compare]\nslip_ratio = [1.0, 0.0]\n"
+)
 
 
-def test_a_campaign_on_the_cluster_is_the_local_file(cluster, tmp_path):
-    config = tmp_path / "campaign.toml"
-    config.write_text(
-        '[solver]\nmax_step = 2e-3\n[campaign]\nlandings = 200\nseed = 3\nsampler = "halton"\n'
-        "[campaign.inputs]\n"
-        'touchdown_speed = { distribution = "normal", mean = 78.0, sd = 4.0, min = 70.0 }\n'
-        '"aircraft.mass" = { distribution = "uniform", min = 2.0e5, max = 2.8e5 }\n'
-        "[campaign.compare]\nslip_ratio = [1.0, 0.0]\n"
-    )
+@pytest.mark.parametrize("text", [PARAMETER_SWEEP, CAMPAIGN], ids=["parameter-axes", "campaign"])
+def test_parameter_sweeps_and_campaigns_on_the_cluster_are_the_local_file(cluster, tmp_path, text):
+    config = tmp_path / "config.toml"
+    config.write_text(text)
     local, remote = tmp_path / "local.parquet", tmp_path / "remote.parquet"
     assert invoke("sweep", config, "--output", local, "--quiet").exit_code == 0
     scheduler = ("--scheduler", cluster.scheduler_address)
