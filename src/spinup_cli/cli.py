@@ -414,7 +414,7 @@ def _backend(workers, scheduler, scheduler_file):
 @click.option("--quiet", is_flag=True, help="No progress on stderr.")
 @SET
 def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force, quiet, overrides):
-    """Run every point of the config's grid into one Parquet file.
+    """Run every point of the config's grid (or its [campaign]'s landings) into one Parquet file.
 
     Locally over --workers processes, or on a Dask cluster with --scheduler
     or --scheduler-file; the file is the same to the bit either way. The
