@@ -787,12 +787,23 @@ def entry_point():
     The interpreter's last garbage collection walks every object numba made
     where the kernels ran from its cache (0.2 s of each sweep here); freezing
     them first skips that walk. Files are all closed by then, and nothing of
-    ours needs it.
+    ours needs it. An interrupted or incomplete sweep (130, 3) leaves with
+    ``os._exit`` once it has said what it kept: no thread is joined then.
     """
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("JE_ARROW_MALLOC_CONF", "background_thread:false")
     warnings.formatwarning = _format_warning
     try:
         main()
+    except SystemExit as stop:
+        if stop.code in (EXIT_INTERRUPTED, EXIT_INCOMPLETE):
+            # The sweep has kept what it finished and said so. The executors'
+            # threads are joined at the interpreter's exit, and one that an
+            # interrupt caught inside a lock of concurrent.futures would be
+            # waited on for ever: leave without joining them.
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(stop.code)
+        raise
     finally:
         gc.freeze()
