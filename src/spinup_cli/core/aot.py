@@ -68,7 +68,7 @@ def varying(model):
     """
     if model is None:
         return ()
-    return tuple(n for n, v in zip(model._fields, model, strict=True) if hasattr(v, "shape"))
+    return tuple(n for n, v in zip(model._fields, model, strict=True) if getattr(v, "ndim", 0) > 0)
 
 
 def _module_name(fields):
