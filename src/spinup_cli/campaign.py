@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import AXES
+from .grid import axis_array
 
 BLOCK = 1024  # landings whose random numbers one generator draws
 EDGE = 2.0**-53  # uniforms are kept in [EDGE, 1 - EDGE]: no inverse CDF meets an end
@@ -95,17 +96,13 @@ class Distribution:
             weights = np.asarray(self.weights or [1.0] * len(self.values), dtype=np.float64)
             edges = np.cumsum(weights) / weights.sum()
             index = np.minimum(np.searchsorted(edges, uniforms, side="right"), len(edges) - 1)
-            return np.asarray(self.values, dtype=_dtype(self.values))[index]
+            return np.asarray(self.values, dtype=object)[index]  # grid.axis_array types them
         if self.kind == "empirical":
             values = np.asarray(self.values, dtype=np.float64)
             index = np.minimum((uniforms * len(values)).astype(np.int64), len(values) - 1)
             return values[index]
         low, high = self.window()
         return self.ppf(low + uniforms * (high - low))
-
-
-def _dtype(values):
-    return object if any(isinstance(v, str) for v in values) else np.float64
 
 
 @functools.cache
@@ -148,40 +145,34 @@ def uniforms(sampler, seed, dimensions, landings, index):
 class Campaign:
     """The rows of a campaign; the same interface as :class:`~spinup_cli.grid.Grid`."""
 
-    landings: int
-    seed: int
-    sampler: str
-    inputs: dict  # name -> Distribution, or a fixed value
-    compare: tuple  # (key, levels) or ()
+    spec: object  # config.CampaignSpec
     landing: dict  # the [landing] values of the landing axes
 
     @classmethod
     def from_config(cls, config):
-        spec = config.campaign
-        landing = {name: getattr(config.landing, name) for name in AXES}
-        return cls(spec.landings, spec.seed, spec.sampler, spec.inputs, spec.compare, landing)
+        return cls(config.campaign, {name: getattr(config.landing, name) for name in AXES})
 
     @property
     def levels(self):
-        return self.compare[1] if self.compare else (None,)
+        return self.spec.compare[1] if self.spec.compare else (None,)
 
     @property
     def names(self):
         """The columns that say what each row ran: landing, inputs, compare key."""
-        return ("landing", *self.inputs, *self.compare[:1])
+        return ("landing", *self.spec.names)
 
     @property
     def parameters(self):
         """The dotted names among the inputs and the compare key (core.lanes)."""
-        return tuple(name for name in self.names[1:] if name not in AXES)
+        return tuple(name for name in self.spec.names if name not in AXES)
 
     @property
     def size(self):
-        return self.landings * len(self.levels)
+        return self.spec.landings * len(self.levels)
 
     @property
     def shape(self):
-        return (self.landings, len(self.levels))
+        return (self.spec.landings, len(self.levels))
 
     def points(self, start=0, stop=None):
         stop = self.size if stop is None else min(stop, self.size)
@@ -189,22 +180,20 @@ class Campaign:
 
     def points_at(self, index):
         """Row values at row indices ``index``: name -> array, the landing axes always."""
+        spec = self.spec
         index = np.asarray(index, dtype=np.int64)
         landing, level = np.divmod(index, len(self.levels))
-        sampled = [name for name, value in self.inputs.items() if isinstance(value, Distribution)]
-        numbers = uniforms(self.sampler, self.seed, len(sampled), self.landings, landing)
+        sampled = [name for name, value in spec.inputs.items() if isinstance(value, Distribution)]
+        numbers = uniforms(spec.sampler, spec.seed, len(sampled), spec.landings, landing)
         points = {"landing": landing}
-        for name, value in self.inputs.items():
+        for name, value in spec.inputs.items():
             if isinstance(value, Distribution):
-                points[name] = value.sample(numbers[:, sampled.index(name)])
+                points[name] = axis_array(name, value.sample(numbers[:, sampled.index(name)]))
             else:
-                points[name] = np.full(index.size, value, dtype=_dtype([value]))
-        if self.compare:
-            key, levels = self.compare
-            points[key] = np.asarray(levels, dtype=_dtype(levels))[level]
-        if "model.friction_limit" in points:  # "none" is no limit: inf, as in a grid
-            limit = points["model.friction_limit"]
-            points["model.friction_limit"] = np.where(limit == "none", np.inf, limit).astype(float)
+                points[name] = axis_array(name, [value]).repeat(index.size)
+        if spec.compare:
+            key, levels = spec.compare
+            points[key] = axis_array(key, levels)[level]
         for name in AXES:
             points.setdefault(name, np.full(index.size, self.landing[name]))
         return points

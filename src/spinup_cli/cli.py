@@ -300,7 +300,7 @@ def check(config_path, overrides, points):
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
     grid = grid_of(config)
     if config.campaign is not None:
-        _echo_campaign(config.campaign, grid)
+        _echo_campaign(grid)
     else:
         _echo_grid(grid)
     listed = grid.points(0, points)
@@ -324,10 +324,11 @@ def check(config_path, overrides, points):
         _say(f"warning: {warning}")
 
 
-def _echo_campaign(spec, campaign):
+def _echo_campaign(campaign):
     from .campaign import describe
     from .landing import column_unit
 
+    spec = campaign.spec
     levels = len(campaign.levels)
     click.echo(
         f"[campaign] {campaign.size} rows ({spec.landings} landings x {levels} compare "
@@ -350,11 +351,12 @@ def _echo_grid(grid):
     shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
     click.echo(f"[grid] {grid.size} points ({shape})")
     for (name, values), count in zip(grid.axes.items(), grid.shape, strict=True):
-        ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
-        unit = column_unit(name)
-        span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
         if name in SWITCH_AXES:  # names, not a span
             span = ", ".join(str(v) for v in values)
+        else:
+            ends = [_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
+            span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
+        unit = column_unit(name)
         click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
 
 
@@ -513,26 +515,22 @@ MAX_SLICES = 20  # slices show prints before it asks for --where
 
 
 def _read_sweep(path):
-    """A sweep file as a DataFrame, its column units and its axes (slowest
-    first); BadInput if it is none."""
-    import pyarrow.parquet as pq
-
+    """A sweep or campaign file: ``(frame, units, axes, compare key)`` as
+    :func:`spinup_cli.storage.layout` gives them; BadInput if it is none."""
     from .grid import AXIS_NAMES
+    from .storage import layout, read_frame
 
     try:
-        table = pq.read_table(path)
+        frame = read_frame(path)
     except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
         raise BadInput(f"{path}: not a readable Parquet file ({exc})") from None
-    metadata = table.schema.metadata or {}
-    if b"spinup.config_hash" not in metadata or not set(AXIS_NAMES) <= set(table.column_names):
+    metadata = frame.attrs["spinup"]
+    if "config_hash" not in metadata or not set(AXIS_NAMES) <= set(frame.columns):
         raise BadInput(
             f"{path}: not a sweep file (no grid axes or spinup metadata; a `spinup run` "
             "history is shown by any Parquet or CSV reader)"
         )
-    units = json.loads(metadata.get(b"spinup.units", b"{}"))
-    resolved = json.loads(metadata.get(b"spinup.resolved", b"{}"))
-    axes = [a for a in resolved.get("grid_order", AXIS_NAMES) if a in table.column_names]
-    return table.to_pandas(), units, axes
+    return (frame, *layout(metadata, frame.columns))
 
 
 def _where(frame, axes, conditions):
@@ -597,7 +595,7 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
     """
     from .storage import label
 
-    frame, units, axes = _read_sweep(parquet_path)
+    frame, units, axes, _ = _read_sweep(parquet_path)
     if "landing" in frame.columns:
         raise BadInput(
             f"{parquet_path}: a campaign of sampled landings has no grid to tabulate; "
@@ -670,8 +668,8 @@ def summarize(parquet_path, as_json):
     from .summary import as_markdown, strict_json
     from .summary import summarize as statistics
 
-    _read_sweep(parquet_path)  # a sweep file, or exit 2 saying what it is not
-    summary = statistics(parquet_path)
+    frame, *_ = _read_sweep(parquet_path)  # a sweep file, or exit 2 saying what it is not
+    summary = statistics(frame)
     if as_json:
         click.echo(json.dumps(strict_json(summary), indent=2, allow_nan=False))
     else:
@@ -730,17 +728,12 @@ def plot(data_path, output, value, conditions):
             raise BadInput("--value and --where are for sweep files; a history is plotted whole")
         plots.save(plots.history_figure(history, HISTORY_UNITS), output)
         return
-    frame, units, axes = _read_sweep(data_path)
+    frame, units, axes, compare = _read_sweep(data_path)
     if "landing" in frame.columns:  # a campaign: its distributions, per compare level
-        import pyarrow.parquet as pq
-
         if value not in frame.columns or frame[value].dtype.kind not in "fiu":
             raise BadInput(f"--value {value}: not a number column of this campaign")
         if conditions:
             raise BadInput("--where is for grid sweeps; a campaign is plotted per compare level")
-        metadata = pq.read_schema(data_path).metadata or {}
-        resolved = json.loads(metadata.get(b"spinup.resolved", b"{}"))
-        compare = next(iter(resolved.get("campaign", {}).get("compare", {})), None)
         plots.save(plots.campaign_figure(frame, value, compare, units), output)
         return
     if value not in frame.columns or value in axes:

@@ -536,15 +536,9 @@ def _split_sweep(data):
     sweep = data.get("sweep")
     if not isinstance(sweep, dict):
         return data, []
-    kept, parameters = {}, []
-    for key, value in sweep.items():
-        if "." in key:
-            parameters.append((key, value))
-        elif isinstance(value, dict) and key in Config.model_fields and key not in AXES:
-            parameters += [(f"{key}.{sub}", v) for sub, v in value.items()]
-        else:
-            kept[key] = value
-    return {**data, "sweep": kept}, parameters
+    pairs = _dotted(sweep, lambda value: set(value) <= {"start", "stop", "num"})
+    kept = {name: value for name, value in pairs if "." not in name}
+    return {**data, "sweep": kept}, [(name, value) for name, value in pairs if "." in name]
 
 
 def _not_sweepable(name):
@@ -579,12 +573,13 @@ def _parameter_check(name, data, text, source):
     return check
 
 
-def _sweep_line(text, name):
+def _key_line(text, table, name):
+    """The line of a dotted key in ``[table]``, quoted or not; else the table's line."""
     for written in (f'"{name}"', f"'{name}'", name):
-        line = _find_line(text, "sweep", written)
+        line = _find_line(text, table, written)
         if line is not None:
             return line
-    return _find_line(text, "sweep", None)
+    return _find_line(text, table, None)
 
 
 def _parameter_axes(parameters, data, text, source, given):
@@ -596,7 +591,7 @@ def _parameter_axes(parameters, data, text, source, given):
         def fail(message, name=name, where=where):
             if f"sweep.{name}" in given:
                 return ConfigError(f"--set {given[f'sweep.{name}']}", None, message)
-            return ConfigError(source, where, message, _sweep_line(text, name))
+            return ConfigError(source, where, message, _key_line(text, "sweep", name))
 
         if name not in PARAMETERS:
             raise fail(_not_sweepable(name))
@@ -612,7 +607,8 @@ def _parameter_axes(parameters, data, text, source, given):
 
 
 def _check_corners(config, data, axes, text, source):
-    """Validate the whole config at every corner of its parameter axes."""
+    """Validate the whole config at every corner of its parameter axes, and
+    that the whole grid, parameter axes included, can be indexed."""
     crossed = [name for name in axes if name in _CROSS_CHECKED]
     corners = itertools.product(*(axis_extremes(axes[name]) for name in crossed))
     for corner in corners if crossed else ():
@@ -824,17 +820,8 @@ def _campaign(raw, data, text, source, given):
         raise ConfigError(source, "campaign", "must be a table", _find_line(text, "campaign", None))
 
     def fail(where, message, table="campaign", key=None):
-        line = None
-        if key is not None:
-            line = next(
-                (
-                    found
-                    for written in (f'"{key}"', key)
-                    if (found := _find_line(text, table, written)) is not None
-                ),
-                None,
-            )
-        return ConfigError(source, where, message, line or _find_line(text, table, None))
+        line = _find_line(text, table, None) if key is None else _key_line(text, table, key)
+        return ConfigError(source, where, message, line)
 
     unknown = set(raw) - {"landings", "seed", "sampler", "inputs", "compare"}
     if unknown:
@@ -861,7 +848,7 @@ def _campaign(raw, data, text, source, given):
     raw_inputs = raw.get("inputs", {})
     if not isinstance(raw_inputs, dict):
         raise fail("campaign.inputs", "must be a table of inputs")
-    for name, spec in _flatten(raw_inputs):
+    for name, spec in _dotted(raw_inputs, lambda value: "distribution" in value):
         where = f'campaign.inputs."{name}"'
         if name not in AXES and name not in PARAMETERS:
             raise fail(where, _not_sweepable(name), "campaign.inputs", name)
@@ -876,7 +863,7 @@ def _campaign(raw, data, text, source, given):
     compare = ()
     raw_compare = raw.get("compare")
     if raw_compare is not None:
-        pairs = _flatten(raw_compare) if isinstance(raw_compare, dict) else []
+        pairs = _dotted(raw_compare, lambda value: False) if isinstance(raw_compare, dict) else []
         if len(pairs) != 1:
             raise fail("campaign.compare", "give exactly one key, its levels a list",
                        "campaign.compare")  # fmt: skip
@@ -902,12 +889,17 @@ def _campaign(raw, data, text, source, given):
     return CampaignSpec(landings, seed, sampler, inputs, compare)
 
 
-def _flatten(table):
-    """(dotted name, value) pairs of a TOML table whose keys may be dotted unquoted."""
+def _dotted(table, is_value):
+    """(name, value) pairs of a TOML table whose keys may be dotted names.
+
+    An unquoted dotted key (``aircraft.mass = ...``) reaches us nested, as a
+    table named like one of the config's; it is flattened back to its name,
+    unless ``is_value`` says the table is a value itself (a range, a
+    distribution).
+    """
     pairs = []
     for key, value in table.items():
-        nested = isinstance(value, dict) and "distribution" not in value
-        if nested and key in Config.model_fields and key not in AXES:
+        if isinstance(value, dict) and key in Config.model_fields and not is_value(value):
             pairs += [(f"{key}.{sub}", v) for sub, v in value.items()]
         else:
             pairs.append((key, value))

@@ -18,18 +18,26 @@ from .config import AXES, INTEGER_AXES, SWITCH_AXES, AxisRange, axis_at
 AXIS_NAMES = tuple(AXES)  # slip_ratio, touchdown_speed, sink_rate: slowest first
 
 
-def _compact(name, values):
-    # Lists become arrays once, here: a chunk then indexes them without
-    # converting a tuple every time.
-    if isinstance(values, AxisRange):
-        return values
+def axis_array(name, values):
+    """Values of axis or input ``name`` as the rows and the output keep them.
+
+    Names for a switch, int64 for the number of wheels, float64 otherwise,
+    with friction_limit's "none" as inf (docs/output.md).
+    """
     if name in SWITCH_AXES:
         return np.asarray(values, dtype=object)
     if name in INTEGER_AXES:
         return np.asarray(values, dtype=np.int64)
-    if name == "model.friction_limit":  # "none" is no limit: inf (docs/output.md)
-        return np.asarray([math.inf if v == "none" else v for v in values], dtype=np.float64)
+    if name == "model.friction_limit":
+        values = np.array(values, dtype=object)
+        values[values == "none"] = math.inf
     return np.asarray(values, dtype=np.float64)
+
+
+def _compact(name, values):
+    # Lists become arrays once, here: a chunk then indexes them without
+    # converting a tuple every time.
+    return values if isinstance(values, AxisRange) else axis_array(name, values)
 
 
 def grid_of(config):

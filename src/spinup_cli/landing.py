@@ -139,21 +139,24 @@ class Problem:
 
 def _switch_groups(points, switches):
     """Indices of the points that share their switch values, one array per
-    combination; None for all the points at once (no switch axis)."""
+    combination; all the points at once (a slice) without a switch axis."""
     if not switches:
-        return None
+        return [slice(None)]
     keys = np.stack([np.unique(points[name], return_inverse=True)[1] for name in switches])
     _, group = np.unique(keys, axis=1, return_inverse=True)
     return [np.flatnonzero(group == g) for g in range(group.max() + 1)]
+
+
+def _per_landing(parameters):
+    """The parameters that may differ from lane to lane: all but the switches."""
+    return [name for name in parameters if name not in SWITCH_AXES]
 
 
 def _kernel_model(values, parameters):
     """The model of a group of points: numbers where its parameters take one
     value (the kernel of a sweep without parameter axes), else the fields
     they touch as arrays, one value per point (core.lanes)."""
-    uniform = all(
-        (values[name] == values[name][0]).all() for name in parameters if name not in SWITCH_AXES
-    )
+    uniform = all((values[name] == values[name][0]).all() for name in _per_landing(parameters))
     if uniform:
         values = {
             name: value[0] if isinstance(value, np.ndarray) else value
@@ -207,30 +210,24 @@ def solve_points(problem, points, width=None, abort=None):
     values = {**problem.values, **{name: points[name] for name in problem.parameters}}
     n = speed.shape[0]
     switches = [name for name in problem.parameters if name in SWITCH_AXES]
-    groups = _switch_groups(points, switches)
-    if groups is None:
-        model = _kernel_model(values, problem.parameters)
-        omega0 = initial_wheel_speed(points["slip_ratio"], speed, model.static_radius)
-        real, ints = _integrate(model, problem.solver, speed, sink, omega0, width, flag)
-    else:
-        omega0 = np.empty(n)
-        real = np.empty((n, 4))
-        ints = np.empty((n, 3), dtype=np.int64)
-        for index in groups:
-            group = {
-                name: value[index] if isinstance(value, np.ndarray) else value
-                for name, value in values.items()
-            }
-            group.update({name: group[name][0] for name in switches})
-            model = _kernel_model(group, problem.parameters)
-            omega0[index] = initial_wheel_speed(
-                points["slip_ratio"][index], speed[index], model.static_radius
-            )
-            real[index], ints[index] = _integrate(
-                model, problem.solver, speed[index], sink[index], omega0[index], width, flag
-            )
-            if flag.is_set():
-                break
+    omega0 = np.empty(n)
+    real = np.empty((n, 4))
+    ints = np.empty((n, 3), dtype=np.int64)
+    for index in _switch_groups(points, switches):
+        group = {
+            name: value[index] if isinstance(value, np.ndarray) else value
+            for name, value in values.items()
+        }
+        group.update({name: group[name][0] for name in switches})
+        model = _kernel_model(group, problem.parameters)
+        omega0[index] = initial_wheel_speed(
+            points["slip_ratio"][index], speed[index], model.static_radius
+        )
+        real[index], ints[index] = _integrate(
+            model, problem.solver, speed[index], sink[index], omega0[index], width, flag
+        )
+        if flag.is_set():
+            break
     if abort is not None:
         abort.raise_if_set()
     return _columns(problem, points, values, omega0, real, ints)
@@ -246,13 +243,20 @@ def load_kernels(problem, points):
     solver = problem.solver._replace(duration=0.0)
     first = {name: values[:1] for name, values in points.items()}
     solve_points(dataclasses.replace(problem, solver=solver), first)
-    numeric = [name for name in problem.parameters if name not in SWITCH_AXES]
-    if numeric:
-        values = {**problem.values, **{name: first[name] for name in numeric}}
-        values.update({name: first[name][0] for name in problem.parameters if name in SWITCH_AXES})
-        speed = np.ascontiguousarray(first["touchdown_speed"], dtype=np.float64)
-        sink = np.ascontiguousarray(first["sink_rate"], dtype=np.float64)
-        _integrate(model_from_values(values), solver, speed, sink, speed, None, AbortFlag())
+    model = _lane_model(problem)
+    if model is not None:
+        one = np.ones(1)
+        _integrate(model, solver, one, one, one, None, AbortFlag())
+
+
+def _lane_model(problem):
+    """A model of the types a group of points with different parameters runs:
+    the fields those parameters touch as arrays (of one value, here); None
+    when every parameter of the problem is a switch."""
+    varying = _per_landing(problem.parameters)
+    if not varying:
+        return None
+    return model_from_values({**problem.values, **{name: np.ones(1) for name in varying}})
 
 
 def kernels_cached(problem=None):
@@ -262,11 +266,8 @@ def kernels_cached(problem=None):
 
     if not kernel_ready():
         return False
-    numeric = [] if problem is None else [n for n in problem.parameters if n not in SWITCH_AXES]
-    if not numeric:
-        return True
-    values = {**problem.values, **{name: np.array([problem.values[name]]) for name in numeric}}
-    return kernel_ready(model_from_values(values))
+    model = None if problem is None else _lane_model(problem)
+    return model is None or kernel_ready(model)
 
 
 def _columns(problem, points, values, omega0, real, ints):

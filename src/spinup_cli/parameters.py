@@ -161,6 +161,24 @@ def _number(value):
     return float(value)
 
 
+#: The fields of LandingModel that are parameters as the config names them.
+MODEL_PARAMETERS = {
+    "mass": "aircraft.mass",
+    "wheels": "aircraft.main_gear_wheels",
+    "gear_stiffness": "aircraft.gear_stiffness",
+    "gear_damping": "aircraft.gear_damping",
+    "gravity": "aircraft.gravity",
+    "tire_radius": "tire.radius",
+    "tire_stiffness": "tire.vertical_stiffness",
+    "sigma0": "friction.sigma0",
+    "sigma1": "friction.sigma1",
+    "sigma2": "friction.sigma2",
+    "mu_coulomb": "friction.mu_coulomb",
+    "mu_static": "friction.mu_static",
+    "stribeck_velocity": "friction.stribeck_velocity",
+}
+
+
 def model_from_values(values):
     """The :class:`LandingModel` of parameter values (:func:`parameter_values`), SI units.
 
@@ -171,20 +189,8 @@ def model_from_values(values):
     load, radius, inertia = static_values(values)
     limit = values["model.friction_limit"]
     return LandingModel(
-        mass=_number(values["aircraft.mass"]),
-        wheels=_number(values["aircraft.main_gear_wheels"]),
-        gear_stiffness=_number(values["aircraft.gear_stiffness"]),
-        gear_damping=_number(values["aircraft.gear_damping"]),
-        gravity=_number(values["aircraft.gravity"]),
-        tire_radius=_number(values["tire.radius"]),
-        tire_stiffness=_number(values["tire.vertical_stiffness"]),
+        **{field: _number(values[name]) for field, name in MODEL_PARAMETERS.items()},
         inertia=_number(inertia),
-        sigma0=_number(values["friction.sigma0"]),
-        sigma1=_number(values["friction.sigma1"]),
-        sigma2=_number(values["friction.sigma2"]),
-        mu_coulomb=_number(values["friction.mu_coulomb"]),
-        mu_static=_number(values["friction.mu_static"]),
-        stribeck_velocity=_number(values["friction.stribeck_velocity"]),
         friction_limit=math.inf if isinstance(limit, str) else _number(limit),
         static_load=_number(load),
         static_radius=_number(radius),

@@ -176,14 +176,40 @@ def label(name, units, value=None):
     return name if unit == "-" else f"{name} [{unit}]"
 
 
-def read_metadata(path):
-    """The ``spinup.*`` key-value metadata of a Parquet file, as str -> str."""
-    raw = pq.read_schema(path).metadata or {}
+def _spinup_metadata(raw):
     return {
         k.decode()[len(META_PREFIX) :]: v.decode()
-        for k, v in raw.items()
+        for k, v in (raw or {}).items()
         if k.decode().startswith(META_PREFIX)
     }
+
+
+def read_metadata(path):
+    """The ``spinup.*`` key-value metadata of a Parquet file, as str -> str."""
+    return _spinup_metadata(pq.read_schema(path).metadata)
+
+
+def read_frame(path):
+    """A Parquet file as a DataFrame, its ``spinup.*`` metadata (as
+    :func:`read_metadata` gives it) in ``frame.attrs["spinup"]``."""
+    table = pq.read_table(path)
+    frame = table.to_pandas()
+    frame.attrs["spinup"] = _spinup_metadata(table.schema.metadata)
+    return frame
+
+
+def layout(metadata, columns):
+    """``(units, axes, compare key)`` of a sweep or campaign file from its metadata.
+
+    units: column -> unit; axes: the grid's axes among ``columns``, slowest
+    first; compare key: a campaign's, or None.
+    """
+    from .grid import AXIS_NAMES
+
+    resolved = json.loads(metadata.get("resolved", "{}"))
+    axes = [a for a in resolved.get("grid_order", AXIS_NAMES) if a in columns]
+    compare = next(iter(resolved.get("campaign", {}).get("compare", {})), None)
+    return json.loads(metadata.get("units", "{}")), axes, compare
 
 
 def to_table(columns, table_schema):

@@ -10,7 +10,6 @@ landings (the delta method: the ratio of two means of the same landings).
 A grid sweep: the range of each result column and where its extremes lie.
 """
 
-import json
 import math
 
 import numpy as np
@@ -21,25 +20,17 @@ CONFIDENCE = 0.95
 
 
 def _read(source):
-    """A sweep file (path) or DataFrame: ``(frame, units, axes, compare key)``."""
+    """A sweep file (path) or DataFrame: ``(frame, units, axes, compare key)``.
+
+    A DataFrame's file metadata is in ``attrs["spinup"]``, as
+    :func:`spinup_cli.storage.read_frame` puts it.
+    """
     import pandas as pd
 
-    from .grid import AXIS_NAMES
+    from .storage import layout, read_frame
 
-    if isinstance(source, pd.DataFrame):
-        frame, metadata = source, dict(source.attrs)
-    else:
-        import pyarrow.parquet as pq
-
-        table = pq.read_table(source)
-        raw = table.schema.metadata or {}
-        metadata = {k.decode(): v.decode() for k, v in raw.items()}
-        frame = table.to_pandas()
-    units = json.loads(metadata.get("spinup.units", "{}"))
-    resolved = json.loads(metadata.get("spinup.resolved", "{}"))
-    axes = [a for a in resolved.get("grid_order", AXIS_NAMES) if a in frame.columns]
-    compare = list(resolved.get("campaign", {}).get("compare", {}))
-    return frame, units, axes, compare[0] if compare else None
+    frame = source if isinstance(source, pd.DataFrame) else read_frame(source)
+    return (frame, *layout(frame.attrs.get("spinup", {}), frame.columns))
 
 
 def _t(n):

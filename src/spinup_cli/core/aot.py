@@ -92,7 +92,7 @@ def status(fields=()):
     """``"built"``, ``"failed: <reason>"``, ``"not built"`` or ``"off"``."""
     if not enabled():
         return "off"
-    path = module_path(fields) if fields else module_path()
+    path = module_path(fields)
     if path.exists():
         return "built"
     failed = _failed_path(path, fields)
@@ -147,7 +147,7 @@ def _jitted():
 def _prebuilt(fields=(), model=None):
     if not enabled():
         return None
-    path = module_path(fields) if fields else module_path()
+    path = module_path(fields)
     failed = _failed_path(path, fields)
     if not path.exists():
         if failed.exists():

@@ -5,6 +5,7 @@ import itertools
 import numpy as np
 
 from ..config import parse_config
+from ..grid import axis_array
 from ..orchestration import sweep
 from .reference import TABLE3_SLIPS, TABLE3_SPEEDS, TABLE3_WEAR
 
@@ -59,8 +60,7 @@ def switch_ranking():
         switches = dict(zip(SWITCHES, combo, strict=True))
         chosen = np.ones(len(frame), dtype=bool)
         for key, value in switches.items():
-            # friction_limit "none" is stored as inf (docs/output.md).
-            stored = np.inf if value == "none" and key == "friction_limit" else value
+            stored = axis_array(f"model.{key}", [value])[0]  # "none" is inf in the file
             chosen &= (frame[f"model.{key}"] == stored).to_numpy()
         wear = pivot(frame[chosen], "slip_ratio", "touchdown_speed")
         error = np.abs(relative_error(wear))
