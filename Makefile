@@ -15,7 +15,7 @@ STAMP := $(VENV)/.installed
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test,figures,dask]'
+	$(BIN)/pip install --quiet -e '.[test,figures,dask,sensitivity]'
 	touch $@
 
 ## run: the paper's baseline landing (static wheel, 75.6 m/s, 2 m/s), then its Table 3 grid

@@ -183,20 +183,26 @@ class Campaign:
         spec = self.spec
         index = np.asarray(index, dtype=np.int64)
         landing, level = np.divmod(index, len(self.levels))
-        sampled = [name for name, value in spec.inputs.items() if isinstance(value, Distribution)]
-        numbers = uniforms(spec.sampler, spec.seed, len(sampled), spec.landings, landing)
-        points = {"landing": landing}
-        for name, value in spec.inputs.items():
-            if isinstance(value, Distribution):
-                points[name] = axis_array(name, value.sample(numbers[:, sampled.index(name)]))
-            else:
-                points[name] = axis_array(name, [value]).repeat(index.size)
+        points = {"landing": landing, **self.inputs_at(landing)}
         if spec.compare:
             key, levels = spec.compare
             points[key] = axis_array(key, levels)[level]
         for name in AXES:
             points.setdefault(name, np.full(index.size, self.landing[name]))
         return points
+
+    def inputs_at(self, landing):
+        """The inputs of landings ``landing`` (int64 array): name -> array."""
+        spec = self.spec
+        sampled = [name for name, value in spec.inputs.items() if isinstance(value, Distribution)]
+        numbers = uniforms(spec.sampler, spec.seed, len(sampled), spec.landings, landing)
+        inputs = {}
+        for name, value in spec.inputs.items():
+            if isinstance(value, Distribution):
+                inputs[name] = axis_array(name, value.sample(numbers[:, sampled.index(name)]))
+            else:
+                inputs[name] = axis_array(name, [value]).repeat(landing.size)
+        return inputs
 
 
 def describe(distribution):

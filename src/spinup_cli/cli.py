@@ -277,7 +277,7 @@ def check(config_path, overrides, points):
 
     Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
     """
-    from .grid import AXIS_NAMES, grid_of
+    from .grid import grid_of
     from .landing import output_columns
     from .parameters import DERIVED_UNITS, derived_values, validity_warnings
     from .storage import row_bytes
@@ -299,20 +299,18 @@ def check(config_path, overrides, points):
     for key, value in derived_values(config).items():
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
     grid = grid_of(config)
-    if config.campaign is not None:
-        _echo_campaign(grid)
+    if config.sensitivity is not None:
+        # SALib makes its rows when it runs; check imports none of it and
+        # times a stand-in of as many rows over the same ranges.
+        _echo_sensitivity(grid)
+        timed = grid.stand_in()
     else:
-        _echo_grid(grid)
-    listed = grid.points(0, points)
-    names = [*grid.names, *(n for n in AXIS_NAMES if n not in grid.names)]
-    for i in range(len(listed["slip_ratio"])):
-        values = " ".join(f"{name}={_axis_value(listed[name][i])}" for name in names)
-        click.echo(f"  {i}: {values}")
-    if grid.size > points:
-        click.echo(f"  ... {grid.size - points} more")
+        _echo_campaign(grid) if config.campaign is not None else _echo_grid(grid)
+        _echo_points(grid, points)
+        timed = grid
     try:
         with _interruptible():
-            estimate = _estimate_time(config, grid)
+            estimate = _estimate_time(config, timed)
     except KeyboardInterrupt:
         _say("interrupted")
         sys.exit(EXIT_INTERRUPTED)
@@ -320,8 +318,56 @@ def check(config_path, overrides, points):
     size = grid.size * row_bytes(output_columns(config))
     click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
     # A campaign's loads scatter with its inputs: its rows say which bottomed.
-    for warning in validity_warnings(config) if config.campaign is None else ():
+    for warning in validity_warnings(config) if config.sampled is None else ():
         _say(f"warning: {warning}")
+    if config.sensitivity is not None:
+        from importlib.util import find_spec
+
+        from .sensitivity import INSTALL, sample_warnings
+
+        for warning in sample_warnings(config.sensitivity):
+            _say(f"warning: {warning}")
+        if find_spec("SALib") is None:
+            _say(f"warning: SALib is not installed; spinup sensitivity needs it: {INSTALL}")
+
+
+def _echo_points(grid, points):
+    from .grid import AXIS_NAMES
+
+    listed = grid.points(0, points)
+    names = [*grid.names, *(n for n in AXIS_NAMES if n not in grid.names)]
+    for i in range(len(listed["slip_ratio"])):
+        values = " ".join(f"{name}={_axis_value(listed[name][i])}" for name in names)
+        click.echo(f"  {i}: {values}")
+    if grid.size > points:
+        click.echo(f"  ... {grid.size - points} more")
+
+
+def _echo_sensitivity(design):
+    from .landing import column_unit
+
+    spec = design.spec
+    levels = len(design.levels)
+    if spec.method == "sobol":
+        what = f"Sobol' indices: {spec.samples} Saltelli groups"
+    else:
+        what = f"Morris elementary effects on {spec.levels} levels: {spec.samples} trajectories"
+    click.echo(
+        f"[sensitivity] {what} of {spec.group} landings, {spec.landings} landings x {levels} "
+        f"compare level{'s' if levels > 1 else ''} = {design.size} rows, seed {spec.seed}"
+    )
+    for name, (low, high) in spec.inputs.items():
+        click.echo(f"  {name} [{column_unit(name)}]: {low:g} to {high:g}")
+    outputs = ", ".join(spec.outputs)
+    if spec.compare:
+        key, values = spec.compare
+        listed = ", ".join(_axis_value(v) for v in values)
+        click.echo(f"  compare {key} [{column_unit(key)}]: {listed}")
+        outputs += (
+            f" at each level, and wear at each level relative to {key} = {_axis_value(values[0])}"
+        )
+    click.echo(f"  outputs: {outputs}")
+    click.echo("  rows: SALib's sample of these ranges, made when spinup sensitivity runs")
 
 
 def _echo_campaign(campaign):
@@ -389,32 +435,45 @@ def _backend(workers, scheduler, scheduler_file):
     return LocalProcesses(workers)
 
 
+def _sweep_options(command):
+    """The options of the commands that run a sweep (sweep, sensitivity)."""
+    options = [
+        click.option("--output", type=click.Path(path_type=Path), help="Overrides [output] path."),
+        click.option(
+            "--workers",
+            type=click.IntRange(min=1),
+            default=2,
+            show_default=True,
+            help="Worker processes (a grid under 5000 points runs in this process).",
+        ),
+        click.option(
+            "--scheduler",
+            metavar="ADDRESS",
+            envvar="DASK_SCHEDULER_ADDRESS",
+            help="Run the chunks on this Dask scheduler (tcp://HOST:8786) instead of local "
+            "processes; also read from DASK_SCHEDULER_ADDRESS. Needs spinup-cli[dask].",
+        ),
+        click.option(
+            "--scheduler-file",
+            type=click.Path(exists=True, dir_okay=False, path_type=Path),
+            help="Run on the Dask scheduler this file names (dask scheduler --scheduler-file).",
+        ),
+        click.option(
+            "--resume", is_flag=True, help="Continue an interrupted sweep of the same config."
+        ),
+        click.option(
+            "--force", is_flag=True, help="Replace an existing output and its checkpoints."
+        ),
+        click.option("--quiet", is_flag=True, help="No progress on stderr."),
+        SET,
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return CONFIG(command)
+
+
 @main.command()
-@CONFIG
-@click.option("--output", type=click.Path(path_type=Path), help="Overrides [output] path.")
-@click.option(
-    "--workers",
-    type=click.IntRange(min=1),
-    default=2,
-    show_default=True,
-    help="Worker processes (a grid under 5000 points runs in this process).",
-)
-@click.option(
-    "--scheduler",
-    metavar="ADDRESS",
-    envvar="DASK_SCHEDULER_ADDRESS",
-    help="Run the chunks on this Dask scheduler (tcp://HOST:8786) instead of local "
-    "processes; also read from DASK_SCHEDULER_ADDRESS. Needs spinup-cli[dask].",
-)
-@click.option(
-    "--scheduler-file",
-    type=click.Path(exists=True, dir_okay=False, path_type=Path),
-    help="Run on the Dask scheduler this file names (dask scheduler --scheduler-file).",
-)
-@click.option("--resume", is_flag=True, help="Continue an interrupted sweep of the same config.")
-@click.option("--force", is_flag=True, help="Replace an existing output and its checkpoints.")
-@click.option("--quiet", is_flag=True, help="No progress on stderr.")
-@SET
+@_sweep_options
 def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force, quiet, overrides):
     """Run every point of the config's grid (or its [campaign]'s landings) into one Parquet file.
 
@@ -426,11 +485,27 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     """
     backend = _backend(workers, scheduler, scheduler_file)
     config = _load(config_path, overrides)
+    if config.sensitivity is not None:
+        raise BadInput(
+            f"{config_path}: a [sensitivity] analysis runs with `spinup sensitivity "
+            f"{config_path}`, which also computes its indices"
+        )
     if config.sweep is None and config.campaign is None:
         raise BadInput(
             f"{config_path}: [sweep] is missing; add it with the axes to sweep "
             "(or a [campaign] of sampled landings)"
         )
+    report = _run_sweep(config, config_path, output, backend, resume, force, quiet)
+    _report(report, quiet)
+    if report.failures:
+        sys.exit(EXIT_FAILED_POINTS)
+
+
+def _run_sweep(config, config_path, output, backend, resume, force, quiet, annotate=None):
+    """Run a config's rows into its output file; exit 2, 3 or 130 as the sweep ends.
+
+    Returns the :class:`~spinup_cli.orchestration.SweepReport`.
+    """
     if resume and force:
         raise BadInput("--resume and --force exclude each other; choose one")
     output = Path(output if output is not None else config.output.path)
@@ -447,7 +522,7 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
     progress = meter(grid_of(config).size, quiet=quiet)
     try:
         with _interruptible():
-            report = sweep_to_file(
+            return sweep_to_file(
                 config,
                 output,
                 resume=resume,
@@ -455,6 +530,7 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
                 progress=progress,
                 backend=backend,
                 log=_say,
+                annotate=annotate,
             )
     except SweepError as exc:
         raise BadInput(str(exc)) from None
@@ -465,9 +541,64 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
         _say(f"interrupted; {exc.kept}")
         sys.exit(EXIT_INTERRUPTED)
     except KeyboardInterrupt:
-        _say("interrupted")
+        _say(f"interrupted; rerun with --resume to finish {output}")
         sys.exit(EXIT_INTERRUPTED)
+
+
+@main.command()
+@_sweep_options
+@click.option("--json", "as_json", is_flag=True, help="Print the indices as one JSON object.")
+def sensitivity(
+    config_path,
+    output,
+    workers,
+    scheduler,
+    scheduler_file,
+    resume,
+    force,
+    quiet,
+    overrides,
+    as_json,
+):
+    """Global sensitivity indices of the config's [sensitivity] (SALib).
+
+    Runs SALib's sample of the inputs' ranges as a sweep (the options of
+    spinup sweep), writes the landings to the output with the indices in its
+    metadata, and prints them per output: Sobol' S1 and ST with their 95 %
+    intervals, or Morris's mu*, sigma and mu. Needs SALib: pip install
+    'spinup-cli[sensitivity]'.
+
+    Example: spinup sensitivity configs/sensitivity.toml --set sensitivity.samples=256
+    """
+    backend = _backend(workers, scheduler, scheduler_file)
+    config = _load(config_path, overrides)
+    if config.sensitivity is None:
+        raise BadInput(
+            f"{config_path}: [sensitivity] is missing; add it with its method, samples and "
+            'inputs (docs/configuration.md, "Sensitivity analysis")'
+        )
+    from .sensitivity import MissingSALib, as_markdown, indices_metadata, require_salib
+    from .sensitivity import sample_warnings as design_warnings
+
+    try:
+        require_salib()
+    except MissingSALib as exc:
+        raise BadInput(str(exc)) from None
+    for warning in design_warnings(config.sensitivity):
+        _say(f"warning: {warning}")
+    annotate = indices_metadata(config.sensitivity)
+    report = _run_sweep(config, config_path, output, backend, resume, force, quiet, annotate)
     _report(report, quiet)
+    from .storage import read_metadata
+
+    indices = json.loads(read_metadata(report.output)["sensitivity"])
+    for entry in indices["results"]:
+        for warning in entry["warnings"]:
+            _say(f"warning: {warning}")
+    if as_json:
+        click.echo(json.dumps(indices, indent=2, allow_nan=False))
+    else:
+        click.echo(as_markdown(indices), nl=False)
     if report.failures:
         sys.exit(EXIT_FAILED_POINTS)
 
@@ -705,11 +836,14 @@ def _read_history(path):
 @click.option("--value", default="wear", show_default=True, help="Column of a sweep to plot.")
 @WHERE
 def plot(data_path, output, value, conditions):
-    """A quick-look figure of a sweep file or a `spinup run` history.
+    """A quick-look figure of a sweep, campaign or analysis file, or a `spinup run` history.
 
     A sweep: one varying axis as lines, two as a heatmap, three as heatmaps
-    side by side over the slowest (up to 12; else --where). A history: the
-    paper's Figs. 6-8, loads, slip and friction, wheel speed against time.
+    side by side over the slowest (up to 12; else --where). A campaign: the
+    histogram of --value per compare level. A sensitivity analysis: its
+    indices as bars, a panel per output (--value: that output's only). A
+    history: the paper's Figs. 6-8, loads, slip and friction, wheel speed
+    against time.
     Needs matplotlib: pip install 'spinup-cli[figures]'.
 
     Example: spinup plot results/table3.parquet --output table3.png
@@ -729,6 +863,19 @@ def plot(data_path, output, value, conditions):
         plots.save(plots.history_figure(history, HISTORY_UNITS), output)
         return
     frame, units, axes, compare = _read_sweep(data_path)
+    indices = frame.attrs["spinup"].get("sensitivity")
+    if indices is not None:  # an analysis: its indices, an output a panel
+        if conditions:
+            raise BadInput("--where is for grid sweeps; an analysis is plotted whole")
+        indices = json.loads(indices)
+        if _given("value"):
+            chosen = [e for e in indices["results"] if e["output"] == value]
+            if not chosen:
+                outputs = ", ".join(dict.fromkeys(e["output"] for e in indices["results"]))
+                raise BadInput(f"--value {value}: not an output of this analysis; it has {outputs}")
+            indices["results"] = chosen
+        plots.save(plots.sensitivity_figure(indices), output)
+        return
     if "landing" in frame.columns:  # a campaign: its distributions, per compare level
         if value not in frame.columns or frame[value].dtype.kind not in "fiu":
             raise BadInput(f"--value {value}: not a number column of this campaign")

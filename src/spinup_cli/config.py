@@ -323,6 +323,7 @@ class Config(_Table):
     _overrides: tuple = PrivateAttr(())  # the --set KEY=VALUE applied over it
     _parameters: dict = PrivateAttr(default_factory=dict)  # parameter axes of [sweep]
     _campaign: Any = PrivateAttr(None)  # the [campaign], a CampaignSpec
+    _sensitivity: Any = PrivateAttr(None)  # the [sensitivity], a SensitivitySpec
 
     @model_validator(mode="after")
     def _physically_possible(self):
@@ -379,11 +380,22 @@ class Config(_Table):
         return self._campaign
 
     @property
+    def sensitivity(self):
+        """The [sensitivity] (a :class:`SensitivitySpec`), or None."""
+        return self._sensitivity
+
+    @property
+    def sampled(self):
+        """What its rows sample, a campaign or an analysis: its spec (both have
+        ``landings``, ``names``, ``inputs`` and ``compare``), or None for a grid."""
+        return self._campaign if self._campaign is not None else self._sensitivity
+
+    @property
     def varied(self):
         """The dotted names of the parameters its rows vary: parameter axes, or
-        a campaign's parameter inputs and compare key."""
-        if self._campaign is not None:
-            return tuple(n for n in self._campaign.names if n not in AXES)
+        a campaign's or an analysis's parameter inputs and compare key."""
+        if self.sampled is not None:
+            return tuple(n for n in self.sampled.names if n not in AXES)
         return tuple(self._parameters)
 
     def axis(self, name):
@@ -404,9 +416,10 @@ class Config(_Table):
         }
         if self._parameters:  # the grid's order, which sorted keys would lose
             data["grid_order"] = list(axes)
-        if self._campaign is not None:
-            data.pop("sweep")
-            data["campaign"] = self._campaign.as_data()
+        for kind, spec in (("campaign", self._campaign), ("sensitivity", self._sensitivity)):
+            if spec is not None:
+                data.pop("sweep")
+                data[kind] = spec.as_data()
         return data
 
     def digest(self):
@@ -606,9 +619,10 @@ def _parameter_axes(parameters, data, text, source, given):
     return axes
 
 
-def _check_corners(config, data, axes, text, source):
-    """Validate the whole config at every corner of its parameter axes, and
-    that the whole grid, parameter axes included, can be indexed."""
+def _check_corners(config, data, axes, text, source, table="sweep"):
+    """Validate the whole config at every corner of its parameter axes (or an
+    analysis's input ranges), and that a whole grid, parameter axes
+    included, can be indexed."""
     crossed = [name for name in axes if name in _CROSS_CHECKED]
     corners = itertools.product(*(axis_extremes(axes[name]) for name in crossed))
     for corner in corners if crossed else ():
@@ -623,8 +637,10 @@ def _check_corners(config, data, axes, text, source):
         except ValidationError as exc:
             at = ", ".join(f"{name} = {value:g}" for name, value in values.items())
             message = _describe(exc.errors()[0], "", source).message
-            line = _find_line(text, "sweep", None)
-            raise ConfigError(source, "sweep", f"at {at}: {message}", line) from None
+            line = _find_line(text, table, None)
+            raise ConfigError(source, table, f"at {at}: {message}", line) from None
+    if table != "sweep":
+        return
     points = math.prod(len(v) for v in axes.values()) * math.prod(
         len(config.axis(name)) for name in AXES
     )
@@ -814,30 +830,71 @@ def _empirical_values(spec, base):
     return values
 
 
+def _table_errors(text, source, table):
+    """fail(where, message, section=table, key=None): a ConfigError at a key's line."""
+
+    def fail(where, message, section=table, key=None):
+        line = _find_line(text, section, None) if key is None else _key_line(text, section, key)
+        return ConfigError(source, where, message, line)
+
+    return fail
+
+
+def _whole_number(raw, table, key, least, default, fail):
+    """A whole number >= ``least`` at ``raw[key]`` (``default`` if absent; None: required)."""
+    value = raw.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, int) or value < least:
+        raise fail(f"{table}.{key}", f"must be a whole number >= {least}, got {value!r}", key=key)
+    return value
+
+
+def _refuse_unknown(raw, table, valid, fail):
+    unknown = sorted(set(raw) - set(valid))
+    if unknown:
+        raise fail(
+            f"{table}.{unknown[0]}",
+            f"unknown key in [{table}]; valid: {', '.join(valid)}",
+            key=unknown[0],
+        )
+
+
+def _compare(raw_compare, table, inputs, data, text, source, fail):
+    """The ``[TABLE.compare]`` of a campaign or an analysis: ``(key, levels)``, or ()."""
+    if raw_compare is None:
+        return ()
+    section = f"{table}.compare"
+    pairs = _dotted(raw_compare, lambda value: False) if isinstance(raw_compare, dict) else []
+    if len(pairs) != 1:
+        raise fail(section, "give exactly one key, its levels a list", section)
+    ((key, levels),) = pairs
+    where = f'{section}."{key}"'
+    if key not in AXES and key not in PARAMETERS:
+        raise fail(where, _not_sweepable(key), section, key)
+    if key in inputs:
+        raise fail(
+            where,
+            "is also an input; a compare key is run at each of its levels for every "
+            "landing, so it cannot be sampled too",
+            section,
+            key,
+        )
+    if not isinstance(levels, list):
+        raise fail(where, "give its levels as a list", section, key)
+    try:
+        levels = _axis_values(key, levels, _key_check(key, data, text, source), False)
+    except ValueError as exc:
+        raise fail(where, str(exc), section, key) from None
+    return (key, levels)
+
+
 def _campaign(raw, data, text, source, given):
     """Validate [campaign] into a :class:`CampaignSpec`; raise ConfigError."""
     if not isinstance(raw, dict):
         raise ConfigError(source, "campaign", "must be a table", _find_line(text, "campaign", None))
-
-    def fail(where, message, table="campaign", key=None):
-        line = _find_line(text, table, None) if key is None else _key_line(text, table, key)
-        return ConfigError(source, where, message, line)
-
-    unknown = set(raw) - {"landings", "seed", "sampler", "inputs", "compare"}
-    if unknown:
-        key = sorted(unknown)[0]
-        raise fail(
-            f"campaign.{key}",
-            "unknown key in [campaign]; valid: landings, seed, sampler, inputs, compare",
-            key=key,
-        )
-    landings = raw.get("landings")
-    if isinstance(landings, bool) or not isinstance(landings, int) or landings < 1:
-        raise fail("campaign.landings", f"must be a whole number >= 1, got {landings!r}",
-                   key="landings")  # fmt: skip
-    seed = raw.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise fail("campaign.seed", f"must be a whole number >= 0, got {seed!r}", key="seed")
+    fail = _table_errors(text, source, "campaign")
+    _refuse_unknown(raw, "campaign", ("landings", "seed", "sampler", "inputs", "compare"), fail)
+    landings = _whole_number(raw, "campaign", "landings", 1, None, fail)
+    seed = _whole_number(raw, "campaign", "seed", 0, 0, fail)
     sampler = raw.get("sampler", "random")
     if sampler not in SAMPLERS:
         raise fail(
@@ -860,33 +917,160 @@ def _campaign(raw, data, text, source, given):
                 inputs[name] = check(spec)
         except ValueError as exc:
             raise fail(where, str(exc), "campaign.inputs", name) from None
-    compare = ()
-    raw_compare = raw.get("compare")
-    if raw_compare is not None:
-        pairs = _dotted(raw_compare, lambda value: False) if isinstance(raw_compare, dict) else []
-        if len(pairs) != 1:
-            raise fail("campaign.compare", "give exactly one key, its levels a list",
-                       "campaign.compare")  # fmt: skip
-        ((key, levels),) = pairs
-        where = f'campaign.compare."{key}"'
-        if key not in AXES and key not in PARAMETERS:
-            raise fail(where, _not_sweepable(key), "campaign.compare", key)
-        if key in inputs:
+    compare = _compare(raw.get("compare"), "campaign", inputs, data, text, source, fail)
+    return CampaignSpec(landings, seed, sampler, inputs, compare)
+
+
+METHODS = ("sobol", "morris")
+
+
+@dataclass(frozen=True)
+class SensitivitySpec:
+    """A validated [sensitivity]: inputs are name -> (min, max).
+
+    Its rows are SALib's sample matrix, a row a landing, each at every
+    compare level: Sobol' (Saltelli's scheme, first and total order)
+    evaluates ``samples`` groups of D + 2 rows, Morris ``samples``
+    trajectories of D + 1, D the number of inputs.
+    """
+
+    method: str
+    samples: int
+    seed: int
+    levels: int  # Morris's grid levels p
+    outputs: tuple
+    inputs: dict
+    compare: tuple  # (key, levels) or ()
+
+    @property
+    def group(self):
+        """Rows of one Saltelli group or Morris trajectory."""
+        return len(self.inputs) + (2 if self.method == "sobol" else 1)
+
+    @property
+    def landings(self):
+        return self.samples * self.group
+
+    @property
+    def names(self):
+        return (*self.inputs, *self.compare[:1])
+
+    def as_data(self):
+        data = {
+            "method": self.method,
+            "samples": self.samples,
+            "seed": self.seed,
+            "outputs": list(self.outputs),
+            "inputs": {name: {"min": lo, "max": hi} for name, (lo, hi) in self.inputs.items()},
+            # The rows are SALib's: another version may sample other points.
+            "sampler": f"SALib {_version_of('SALib')}",
+        }
+        if self.method == "morris":
+            data["levels"] = self.levels
+        if self.compare:
+            data["compare"] = {self.compare[0]: list(self.compare[1])}
+        return data
+
+
+def _version_of(distribution):
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(distribution)
+    except PackageNotFoundError:
+        return "not installed"
+
+
+def _sensitivity(raw, config, data, text, source):
+    """Validate [sensitivity] into a :class:`SensitivitySpec`; raise ConfigError."""
+    if not isinstance(raw, dict):
+        raise ConfigError(
+            source, "sensitivity", "must be a table", _find_line(text, "sensitivity", None)
+        )
+    fail = _table_errors(text, source, "sensitivity")
+    valid = ("method", "samples", "seed", "levels", "outputs", "inputs", "compare")
+    _refuse_unknown(raw, "sensitivity", valid, fail)
+    method = raw.get("method", "sobol")
+    if method not in METHODS:
+        raise fail(
+            "sensitivity.method",
+            f"must be one of {', '.join(METHODS)} (Sobol' indices or Morris's elementary "
+            f"effects), got {method!r}",
+            key="method",
+        )
+    samples = _whole_number(raw, "sensitivity", "samples", 2, 1024, fail)
+    seed = _whole_number(raw, "sensitivity", "seed", 0, 0, fail)
+    if "levels" in raw and method != "morris":
+        raise fail("sensitivity.levels", "is Morris's grid levels; give it with method = "
+                   '"morris"', key="levels")  # fmt: skip
+    levels = _whole_number(raw, "sensitivity", "levels", 2, 4, fail)
+    raw_inputs = raw.get("inputs")
+    if not isinstance(raw_inputs, dict) or not raw_inputs:
+        raise fail(
+            "sensitivity.inputs",
+            'give the inputs to vary, each with its range: "friction.sigma0" = '
+            "{ min = 0.5, max = 2.0 }",
+            key=None if raw_inputs is None else "inputs",
+        )
+    inputs = {}
+    section = "sensitivity.inputs"
+    for name, spec in _dotted(raw_inputs, lambda value: set(value) <= {"min", "max"}):
+        where = f'{section}."{name}"'
+        if name not in AXES and name not in PARAMETERS:
+            raise fail(where, _not_sweepable(name), section, name)
+        if name in SWITCH_AXES or name in INTEGER_AXES or name == "model.friction_limit":
             raise fail(
                 where,
-                "is also an input; a compare key is run at each of its levels for every "
-                "landing, so it cannot be sampled too",
-                "campaign.compare",
-                key,
+                "has no continuous range to sample; compare its values in "
+                "[sensitivity.compare], or run one analysis per value with --set",
+                section,
+                name,
             )
-        if not isinstance(levels, list):
-            raise fail(where, "give its levels as a list", "campaign.compare", key)
+        check = _key_check(name, data, text, source)
         try:
-            levels = _axis_values(key, levels, _key_check(key, data, text, source), False)
+            if not isinstance(spec, dict) or set(spec) != {"min", "max"}:
+                raise ValueError("give its range as { min = ..., max = ... }")
+            low, high = _number_of(spec, "min"), _number_of(spec, "max")
+            if not low < high:
+                raise ValueError(f"min ({low:g}) must be below max ({high:g})")
+            inputs[name] = (check(low), check(high))
         except ValueError as exc:
-            raise fail(where, str(exc), "campaign.compare", key) from None
-        compare = (key, levels)
-    return CampaignSpec(landings, seed, sampler, inputs, compare)
+            raise fail(where, str(exc), section, name) from None
+    compare = _compare(raw.get("compare"), "sensitivity", inputs, data, text, source, fail)
+    outputs = raw.get("outputs", ["wear"])
+    if not isinstance(outputs, list) or not outputs:
+        raise fail("sensitivity.outputs", "give a list of result columns, e.g. "
+                   '["wear", "spinup_time"]', key="outputs")  # fmt: skip
+    results = _result_columns(config, (*inputs, *compare[:1]))
+    for output in outputs:
+        if output not in results:
+            raise fail(
+                "sensitivity.outputs",
+                f"{output!r} is not a result column of this config; give some of "
+                f"{', '.join(results)}",
+                key="outputs",
+            )
+    if len(set(outputs)) < len(outputs):
+        raise fail("sensitivity.outputs", "names a column twice; each once", key="outputs")
+    ends = {name: bounds for name, bounds in inputs.items() if name not in AXES}
+    _check_corners(config, data, ends, text, source, "sensitivity.inputs")
+    return SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
+
+
+def _result_columns(config, varied):
+    """The number columns of results an analysis can take as outputs."""
+    from .landing import COLUMN_UNITS
+
+    volume = config.model.wear_coefficient is not None or bool(
+        {"model.wear_coefficient", "model.hardness"} & set(varied)
+    )
+    return [
+        name
+        for name in COLUMN_UNITS
+        if name not in AXES
+        and name not in ("status", "tire_bottomed")
+        and (name != "wear_volume" or volume)
+    ]
 
 
 def _dotted(table, is_value):
@@ -959,12 +1143,20 @@ def parse_config(text, source="<config>", overrides=()):
     data, given = apply_overrides(data, overrides)
     data, parameters = _split_sweep(data)
     raw_campaign = data.pop("campaign", None)
-    if raw_campaign is not None and "sweep" in data:
+    raw_sensitivity = data.pop("sensitivity", None)
+    present = {
+        "sweep": "sweep" in data,
+        "campaign": raw_campaign is not None,
+        "sensitivity": raw_sensitivity is not None,
+    }
+    kinds = [name for name, given_ in present.items() if given_]
+    if len(kinds) > 1:
         raise ConfigError(
             source,
             None,
-            "a config has [sweep] (a grid) or [campaign] (sampled landings), not both",
-            _find_line(text, "campaign", None),
+            "a config has [sweep] (a grid), [campaign] (sampled landings) or [sensitivity] "
+            f"(an analysis), not both: this one has [{kinds[0]}] and [{kinds[1]}]",
+            _find_line(text, kinds[1], None),
         )
     try:
         config = Config.model_validate(data)
@@ -972,6 +1164,8 @@ def parse_config(text, source="<config>", overrides=()):
         raise _describe(exc.errors()[0], text, source, given) from None
     if raw_campaign is not None:
         config._campaign = _campaign(raw_campaign, data, text, str(source), given)
+    if raw_sensitivity is not None:
+        config._sensitivity = _sensitivity(raw_sensitivity, config, data, text, str(source))
     axes = _parameter_axes(parameters, data, text, str(source), given)
     _check_corners(config, data, axes, text, str(source))
     config._text, config._source, config._overrides = text, str(source), tuple(overrides)

@@ -41,12 +41,18 @@ def _compact(name, values):
 
 
 def grid_of(config):
-    """The rows a config runs: its :class:`Grid`, or its sampled campaign
-    (:class:`~spinup_cli.campaign.Campaign`), which has the same interface."""
+    """The rows a config runs: its :class:`Grid`, its sampled campaign
+    (:class:`~spinup_cli.campaign.Campaign`), or its sensitivity analysis's
+    sample (:class:`~spinup_cli.sensitivity.Design`); all three have the same
+    interface."""
     if config.campaign is not None:
         from .campaign import Campaign
 
         return Campaign.from_config(config)
+    if config.sensitivity is not None:
+        from .sensitivity import Design
+
+        return Design.from_config(config)
     return Grid.from_config(config)
 
 

@@ -85,14 +85,20 @@ def output_columns(config):
         name in config.varied for name in ("model.wear_coefficient", "model.hardness")
     )
     base = [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
-    if config.campaign is None:
+    if config.sampled is None:
         return [*config.parameter_axes, *base]
-    # A campaign: which landing, its inputs and compare key, then the rest.
-    first = ["landing", *config.campaign.names]
+    # A campaign or an analysis: which landing, its inputs and compare key, then the rest.
+    first = ["landing", *config.sampled.names]
     return [*first, *(c for c in base if c not in first)]
 
 
-LANDING_UNIT, LANDING_DESCRIPTION = "-", "a campaign's sampled landing, numbered from 0"
+LANDING_UNIT, LANDING_DESCRIPTION = (
+    "-",
+    (
+        "the sampled landing (a campaign's draw, or a row of a sensitivity analysis's sample "
+        "matrix), numbered from 0"
+    ),
+)
 
 
 def column_unit(name):

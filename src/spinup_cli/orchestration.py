@@ -28,6 +28,7 @@ from .storage import (
     GridOrderWriter,
     OutputInUse,
     SweepLock,
+    add_metadata,
     check_complete,
     count_bottomed,
     count_failures,
@@ -197,12 +198,25 @@ def _output_folder(output):
     return made
 
 
-def sweep_to_file(config, output, resume=False, force=False, progress=None, backend=None, log=None):
+def sweep_to_file(
+    config,
+    output,
+    resume=False,
+    force=False,
+    progress=None,
+    backend=None,
+    log=None,
+    annotate=None,
+):
     """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
 
     config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
     backend: where the chunks run (default ``LocalProcesses()``, 2 workers).
     log: a function taking one line for stderr (default: printed there).
+    annotate: called with the complete file's path (also when --resume finds
+    it complete), still under its lock; the ``spinup.*`` metadata it returns
+    (str -> str, or None for none) is added to the file (a sensitivity
+    analysis adds its indices so).
     Raises :class:`SweepError` before anything runs when the sweep may not
     start (another sweep holds the output, the backend cannot start),
     :class:`SweepIncomplete` (checkpoints kept) when it stops early, and
@@ -229,9 +243,13 @@ def sweep_to_file(config, output, resume=False, force=False, progress=None, back
         raise SweepError(f"cannot lock {lock.path}: {exc.strerror or exc}") from None
     refused = False
     try:
-        return _sweep_locked(
+        report = _sweep_locked(
             config, output, resume, force, progress or Silent(), backend, log or _stderr, started
         )
+        extra = annotate(output) if annotate is not None else None
+        if extra:
+            add_metadata(output, extra)
+        return report
     except SweepError:
         refused = True
         raise

@@ -1,8 +1,9 @@
 """Quick-look figures of output files (``spinup plot``), with matplotlib.
 
 A sweep with one varying axis as lines, two as a heatmap, three as a row of
-heatmaps over the third; a ``spinup run`` history as the time plots of the
-paper's Figs. 6-8. Axis labels carry the units the file records. matplotlib
+heatmaps over the third; a campaign as histograms per compare level; a
+sensitivity analysis as bar charts of its indices; a ``spinup run`` history
+as the time plots of the paper's Figs. 6-8. Axis labels carry the units the file records. matplotlib
 is an optional extra: this module is imported only by ``spinup plot``.
 """
 
@@ -42,6 +43,50 @@ def campaign_figure(frame, value, compare, units):
     fig.suptitle(f"{label(value, units)} over {frame['landing'].nunique()} sampled landings")
     fig.tight_layout()
     return fig
+
+
+#: Per method: the bars drawn per input (index, its interval or None, legend).
+INDEX_BARS = {
+    "sobol": (("S1", "S1_conf", "first order S1"), ("ST", "ST_conf", "total order ST")),
+    "morris": (("mu_star", "mu_star_conf", "mu* (mean |effect|)"), ("sigma", None, "sigma")),
+}
+
+
+def sensitivity_figure(indices):
+    """Bar charts of an analysis's indices, a panel per output, inputs ranked."""
+    results = indices["results"]
+    bars = INDEX_BARS[indices["method"]]
+    columns = min(len(results), 3)
+    rows = -(-len(results) // columns)
+    height = 0.9 + 0.32 * len(indices["inputs"])
+    fig, axes = plt.subplots(rows, columns, figsize=(5.2 * columns, height * rows), squeeze=False)
+    for ax, entry in zip(axes.flat, results, strict=False):
+        names = list(entry["indices"])[::-1]  # the most influential on top
+        y = np.arange(len(names))
+        width = 0.8 / len(bars)
+        for k, (index, interval, legend) in enumerate(bars):
+            values = [_finite(entry["indices"][n][index]) for n in names]
+            errors = None
+            if interval:
+                errors = [_finite(entry["indices"][n][interval]) for n in names]
+            ax.barh(y + (k - 0.5) * width, values, width, xerr=errors, label=legend,
+                    capsize=2, error_kw={"lw": 0.8})  # fmt: skip
+        ax.set_yticks(y, names, fontsize=8)
+        ax.set_title(entry["label"], fontsize=9)
+        ax.axvline(0.0, color="k", lw=0.6)
+        ax.grid(axis="x", alpha=0.3)
+    for ax in axes.flat[len(results) :]:
+        ax.set_visible(False)
+    axes.flat[0].legend(fontsize=8, frameon=False, loc="lower right")
+    kind = "Sobol' indices" if indices["method"] == "sobol" else "Morris elementary effects"
+    unit = "groups" if indices["method"] == "sobol" else "trajectories"
+    fig.suptitle(f"{kind}, {indices['samples']} {unit} of {indices['group']} landings")
+    fig.tight_layout()
+    return fig
+
+
+def _finite(value):
+    return value if value is not None and np.isfinite(value) else 0.0
 
 
 def _coordinates(values):

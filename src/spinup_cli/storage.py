@@ -208,7 +208,8 @@ def layout(metadata, columns):
 
     resolved = json.loads(metadata.get("resolved", "{}"))
     axes = [a for a in resolved.get("grid_order", AXIS_NAMES) if a in columns]
-    compare = next(iter(resolved.get("campaign", {}).get("compare", {})), None)
+    sampled = resolved.get("campaign") or resolved.get("sensitivity") or {}
+    compare = next(iter(sampled.get("compare", {})), None)
     return json.loads(metadata.get("units", "{}")), axes, compare
 
 
@@ -366,6 +367,30 @@ def check_complete(path, rows, row_groups, config_hash):
             f"the assembled file {path} holds {found[0]} rows in {found[1]} row groups of "
             f"config {held[:12]}, not {rows} in {row_groups} of {config_hash[:12]}"
         )
+
+
+def add_metadata(path, extra):
+    """Add ``spinup.*`` keys (str -> str) to a finished sweep file's metadata.
+
+    The file is copied row group by row group beside itself with the keys
+    added, checked like the sweep it is, and renamed into place: a reader
+    sees the old file or the new one, and the rows keep their bytes.
+    """
+    source = pq.ParquetFile(path)
+    try:
+        file_schema = source.schema_arrow
+        metadata = dict(file_schema.metadata or {})
+        metadata.update({(META_PREFIX + k).encode(): v.encode() for k, v in extra.items()})
+        held = metadata[(META_PREFIX + "config_hash").encode()].decode()
+        with atomic_path(path) as tmp:
+            new_schema = file_schema.with_metadata(metadata)
+            with pq.ParquetWriter(tmp, new_schema, write_page_checksum=True) as writer:
+                for group in range(source.num_row_groups):
+                    table = source.read_row_group(group).replace_schema_metadata(metadata)
+                    writer.write_table(table, row_group_size=max(table.num_rows, 1))
+            check_complete(tmp, source.metadata.num_rows, source.num_row_groups, held)
+    finally:
+        source.close()
 
 
 _HELD = set()  # the lock files this process holds

@@ -8,8 +8,10 @@ the random sampler and conservative for the quasi-random ones), sd and the
 wear relative to the first level's, with a 95 % interval from the paired
 landings (the delta method: the ratio of two means of the same landings).
 A grid sweep: the range of each result column and where its extremes lie.
+A sensitivity analysis's file: as a campaign, and its indices.
 """
 
+import json
 import math
 
 import numpy as np
@@ -100,6 +102,9 @@ def summarize(source):
             paired = wear.to_frame("level").join(first.to_frame("first"), how="inner")
             entry["wear_relative"] = paired_ratio(paired["level"], paired["first"])
         summary["levels"].append(entry)
+    indices = frame.attrs.get("spinup", {}).get("sensitivity")
+    if indices is not None:  # a sensitivity analysis's file: its indices too
+        summary["sensitivity"] = json.loads(indices)
     return summary
 
 
@@ -197,4 +202,8 @@ def as_markdown(summary, title):
                 f"{relative['pairs']} paired landings).",
             ]
         lines.append("")
+    if "sensitivity" in summary:
+        from .sensitivity import as_markdown as indices_markdown
+
+        lines += ["## Sensitivity indices", "", indices_markdown(summary["sensitivity"])]
     return "\n".join(lines)
