@@ -74,7 +74,8 @@ bench: $(STAMP)
 # pyproject) rebuilds every output once, whatever mtimes git checked out.
 PAPER := $(BIN)/python -m spinup_cli.paper
 TABLES := results/table3.parquet results/table4.parquet
-FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png)
+FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png \
+	sensitivity.png)
 
 results/fig3.png results/fig6.png results/fig7.png results/fig8.png: \
 		configs/baseline.toml $(SOURCES) $(STAMP)
@@ -86,8 +87,23 @@ results/fig9.png: results/table3.parquet configs/baseline.toml $(SOURCES) $(STAM
 results/fig10.png: $(TABLES) configs/baseline.toml $(SOURCES) $(STAMP)
 	$(PAPER) fig10 $@ $(TABLES)
 
-results/REPORT.md: $(TABLES) configs/baseline.toml $(SOURCES) $(STAMP)
-	$(PAPER) report $@ $(TABLES)
+# The report's sensitivity analyses (SALib): configs/sensitivity.toml under the
+# default switches and under the combination closest to the paper, the first row
+# of the report's ranking (the report refuses a file run under another).
+CLOSEST := --set model.vertical_load=static
+SENSITIVITY := results/sensitivity_default.parquet results/sensitivity_closest.parquet
+
+results/sensitivity_default.parquet: configs/sensitivity.toml $(SOURCES) $(STAMP)
+	$(BIN)/spinup sensitivity $< --output $@ --force --quiet > /dev/null
+
+results/sensitivity_closest.parquet: configs/sensitivity.toml $(SOURCES) $(STAMP)
+	$(BIN)/spinup sensitivity $< --output $@ --force --quiet $(CLOSEST) > /dev/null
+
+results/sensitivity.png: $(SENSITIVITY) $(SOURCES) $(STAMP)
+	$(PAPER) sensitivity $@ $(SENSITIVITY)
+
+results/REPORT.md: $(TABLES) $(SENSITIVITY) configs/baseline.toml $(SOURCES) $(STAMP)
+	$(PAPER) report $@ $(TABLES) $(SENSITIVITY)
 
 .PHONY: tables figures report paper table4 fig3 fig6 fig7 fig8 fig9 fig10
 tables: $(TABLES)

@@ -55,26 +55,13 @@ INDEX_BARS = {
 def sensitivity_figure(indices):
     """Bar charts of an analysis's indices, a panel per output, inputs ranked."""
     results = indices["results"]
-    bars = INDEX_BARS[indices["method"]]
     columns = min(len(results), 3)
     rows = -(-len(results) // columns)
-    height = 0.9 + 0.32 * len(indices["inputs"])
-    fig, axes = plt.subplots(rows, columns, figsize=(5.2 * columns, height * rows), squeeze=False)
+    fig, axes = plt.subplots(
+        rows, columns, figsize=(5.2 * columns, panel_height(indices) * rows), squeeze=False
+    )
     for ax, entry in zip(axes.flat, results, strict=False):
-        names = list(entry["indices"])[::-1]  # the most influential on top
-        y = np.arange(len(names))
-        width = 0.8 / len(bars)
-        for k, (index, interval, legend) in enumerate(bars):
-            values = [_finite(entry["indices"][n][index]) for n in names]
-            errors = None
-            if interval:
-                errors = [_finite(entry["indices"][n][interval]) for n in names]
-            ax.barh(y + (k - 0.5) * width, values, width, xerr=errors, label=legend,
-                    capsize=2, error_kw={"lw": 0.8})  # fmt: skip
-        ax.set_yticks(y, names, fontsize=8)
-        ax.set_title(entry["label"], fontsize=9)
-        ax.axvline(0.0, color="k", lw=0.6)
-        ax.grid(axis="x", alpha=0.3)
+        index_panel(ax, entry, indices["method"])
     for ax in axes.flat[len(results) :]:
         ax.set_visible(False)
     axes.flat[0].legend(fontsize=8, frameon=False, loc="lower right")
@@ -83,6 +70,28 @@ def sensitivity_figure(indices):
     fig.suptitle(f"{kind}, {indices['samples']} {unit} of {indices['group']} landings")
     fig.tight_layout()
     return fig
+
+
+def panel_height(indices):
+    """Inches a panel of these indices needs: a bar pair per input."""
+    return 0.9 + 0.32 * len(indices["inputs"])
+
+
+def index_panel(ax, entry, method, title=None):
+    """One output's indices as horizontal bars, the most influential input on top."""
+    bars = INDEX_BARS[method]
+    names = list(entry["indices"])[::-1]
+    y = np.arange(len(names))
+    width = 0.8 / len(bars)
+    for k, (index, interval, legend) in enumerate(bars):
+        values = [_finite(entry["indices"][n][index]) for n in names]
+        errors = [_finite(entry["indices"][n][interval]) for n in names] if interval else None
+        ax.barh(y + (k - 0.5) * width, values, width, xerr=errors, label=legend,
+                capsize=2, error_kw={"lw": 0.8})  # fmt: skip
+    ax.set_yticks(y, names, fontsize=8)
+    ax.set_title(title or entry["label"], fontsize=9)
+    ax.axvline(0.0, color="k", lw=0.6)
+    ax.grid(axis="x", alpha=0.3)
 
 
 def _finite(value):

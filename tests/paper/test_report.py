@@ -1,16 +1,31 @@
 """The report and figures come from the package's own runs (issue 4)."""
 
+import json
 import re
 
 import numpy as np
+import pytest
 
 from spinup_cli.config import load_config
 from spinup_cli.landing import run_landing
-from spinup_cli.orchestration import sweep
+from spinup_cli.orchestration import sweep, sweep_to_file
 from spinup_cli.paper import figures
-from spinup_cli.paper.analysis import table3_config
+from spinup_cli.paper.analysis import sensitivity_case, table3_config
 from spinup_cli.paper.reference import TABLE3_WEAR
 from spinup_cli.paper.report import build
+from spinup_cli.sensitivity import indices_metadata
+from spinup_cli.storage import read_frame
+
+
+def sensitivity_files(tmp_path):
+    """configs/sensitivity.toml at 32 samples, as the Makefile runs it: default, closest."""
+    frames = []
+    for name, extra in (("default", []), ("closest", ["model.vertical_load=static"])):
+        config = load_config("configs/sensitivity.toml", ["sensitivity.samples=32", *extra])
+        path = tmp_path / f"{name}.parquet"
+        sweep_to_file(config, path, annotate=indices_metadata(config.sensitivity))
+        frames.append(read_frame(path))
+    return frames
 
 
 def test_report_numbers_match_the_sweeps(tmp_path):
@@ -19,7 +34,9 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     table4 = sweep(load_config("configs/table4.toml"), workers=1)
     static = run_landing(config, slip_ratio=1.0)
     prespun = run_landing(config, slip_ratio=0.0, history=True)
-    text = build(table3, table4, static, prespun, 684125.0)
+    frames = sensitivity_files(tmp_path)
+    cases = [sensitivity_case(frame) for frame in frames]
+    text = build(table3, table4, static, prespun, 684125.0, cases)
     ours = table3.pivot_table(index="slip_ratio", columns="touchdown_speed", values="wear")
     mean = np.abs(ours.to_numpy() / TABLE3_WEAR - 1).mean()
     headline = re.search(r"default switches .*?mean \|relative error\| ([\d.]+)%", text)
@@ -32,6 +49,21 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     assert table3_config({}).digest() == config.digest()
     first_row = "| 0.0 | " + " | ".join(f"{w:.0f}" for w in ours.iloc[0]) + " |"
     assert first_row in text
+    # The sensitivity section: the ratio's spread and the indices of the files.
+    default = frames[0]
+    ratio = (
+        default.loc[default.slip_ratio == 0.0, "wear"].to_numpy()
+        / default.loc[default.slip_ratio == 1.0, "wear"].to_numpy()
+    )
+    assert f"runs from {ratio.min():.2%} to {ratio.max():.2%}" in text
+    indices = json.loads(default.attrs["spinup"]["sensitivity"])["results"]
+    sink = [entry["indices"]["sink_rate"]["ST"] for entry in indices]
+    assert f"| sink_rate | {sink[0]:.3f} | {sink[1]:.3f} | {sink[2]:.3f} | " in text
+    with pytest.raises(ValueError, match="set CLOSEST in the Makefile"):
+        build(table3, table4, static, prespun, 684125.0, cases[::-1])
+    figure = tmp_path / "sensitivity.png"
+    figures.sensitivity({"default": cases[0], "closest": cases[1]}, figure)
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and figure.stat().st_size > 10_000
 
 
 def test_figures_are_pngs(tmp_path):

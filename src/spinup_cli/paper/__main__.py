@@ -1,21 +1,23 @@
 """``python -m spinup_cli.paper TARGET OUT [INPUTS...]``: one table, figure or report.
 
 Targets: fig3, fig6, fig7, fig8 (need no inputs), fig9 TABLE3, fig10 TABLE3 TABLE4,
-report TABLE3 TABLE4. Inputs are the Parquet files of `spinup sweep`.
+sensitivity DEFAULT CLOSEST, report TABLE3 TABLE4 DEFAULT CLOSEST. Inputs are the
+Parquet files of `spinup sweep` (tables) and `spinup sensitivity` (DEFAULT,
+CLOSEST: configs/sensitivity.toml under the default and the closest switches).
 """
 
 import sys
 from pathlib import Path
 
-import pandas as pd
-
 from ..config import load_config
 from ..landing import run_landing
 from ..parameters import derived_values
-from ..storage import atomic_path
+from ..storage import atomic_path, read_frame
 from . import figures, report
+from .analysis import sensitivity_case
 from .figures import CASES
 
+SWITCH_SETS = ("default switches", "closest to the paper")
 BASELINE = Path(__file__).resolve().parents[3] / "configs" / "baseline.toml"
 
 
@@ -29,7 +31,7 @@ def main(argv):
     if len(argv) < 2:
         sys.exit(__doc__)
     target, out, *inputs = argv
-    frames = [pd.read_parquet(p) for p in inputs]
+    frames = [read_frame(p) for p in inputs]
     config = load_config(BASELINE)
     out = Path(out)
     with atomic_path(out) as tmp:
@@ -41,11 +43,15 @@ def main(argv):
             figures.fig9(frames[0], tmp)
         elif target == "fig10":
             figures.fig10(frames[0], frames[1], tmp)
+        elif target == "sensitivity":
+            cases = [sensitivity_case(frame) for frame in frames]
+            figures.sensitivity(dict(zip(SWITCH_SETS, cases, strict=True)), tmp)
         elif target == "report":
             static = run_landing(config, slip_ratio=1.0)
             prespun = run_landing(config, slip_ratio=0.0, history=True)
             load = derived_values(config)["touchdown_load"]
-            tmp.write_text(report.build(frames[0], frames[1], static, prespun, load))
+            cases = [sensitivity_case(frame) for frame in frames[2:4]]
+            tmp.write_text(report.build(frames[0], frames[1], static, prespun, load, cases))
         else:
             sys.exit(f"unknown target {target!r}; see the module's docstring")
 

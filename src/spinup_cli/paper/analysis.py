@@ -1,6 +1,7 @@
 """Numbers the report and figures share: comparisons, fits, sensitivities."""
 
 import itertools
+import json
 
 import numpy as np
 
@@ -94,3 +95,38 @@ def elasticity(values, axis_values):
     logv = np.log(values)
     logx = np.log(np.asarray(axis_values, dtype=float))
     return np.gradient(logv, logx, axis=1).mean(axis=1)
+
+
+#: A pre-spun wheel whose wear stays below this fraction of the static
+#: wheel's does not skid: what is left is rounding in λ(0) = 1 - r ω(0) / v.
+ROUNDING = 1e-9
+#: The outputs of configs/sensitivity.toml's analysis, in its file's order.
+SENSITIVITY_OUTPUTS = ("static", "prespun", "ratio")
+
+
+def sensitivity_case(frame):
+    """What the report says of one analysis of configs/sensitivity.toml.
+
+    frame: its file, as storage.read_frame gives it (its metadata in attrs).
+    Returns the switches it ran under, its indices per output (static wheel,
+    pre-spun wheel, their ratio), whether the pre-spun wheel skids at all,
+    and the spread of the pre-spun to static ratio over the sample.
+    """
+    metadata = frame.attrs["spinup"]
+    indices = json.loads(metadata["sensitivity"])
+    model = json.loads(metadata["resolved"])["model"]
+    static = frame.loc[frame["slip_ratio"] == 1.0, "wear"].to_numpy()
+    prespun = frame.loc[frame["slip_ratio"] == 0.0, "wear"].to_numpy()
+    ratio = prespun / static
+    return {
+        "switches": {key: model[key] for key in SWITCHES},
+        "indices": indices,
+        "outputs": dict(zip(SENSITIVITY_OUTPUTS, indices["results"], strict=True)),
+        "skids": bool(np.nanmax(prespun) > ROUNDING * np.nanmean(static)),
+        "prespun_max": float(np.nanmax(prespun)),
+        "ratio": {
+            "min": float(np.nanmin(ratio)),
+            "max": float(np.nanmax(ratio)),
+            **{f"p{q}": float(np.nanpercentile(ratio, q)) for q in (5, 50, 95)},
+        },
+    }

@@ -7,7 +7,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..physics.friction import steady_state_coefficient  # noqa: E402
-from .analysis import elasticity, pivot, quadratic_fit  # noqa: E402
+from ..plots import index_panel, panel_height  # noqa: E402
+from .analysis import SENSITIVITY_OUTPUTS, elasticity, pivot, quadratic_fit  # noqa: E402
 from .reference import TABLE3_WEAR  # noqa: E402
 
 CASES = {"static wheel (s0 = 1)": 1.0, "pre-spun to zero slip (s0 = 0)": 0.0}
@@ -128,4 +129,39 @@ def fig10(table3, table4, path):
     ax.set_ylabel("% change of wear per % change of input [-]")
     ax.legend()
     ax.set_title("Fig. 10: sensitivity of wear")
+    _save(fig, path)
+
+
+OUTPUT_TITLES = {
+    "static": "static wheel's wear (s0 = 1)",
+    "prespun": "pre-spun wheel's wear (s0 = 0)",
+    "ratio": "pre-spun / static",
+}
+
+
+def sensitivity(cases, path):
+    """Sobol' indices of configs/sensitivity.toml, a row per switch combination.
+
+    cases: title -> paper.analysis.sensitivity_case of its file.
+    """
+    first = next(iter(cases.values()))["indices"]
+    fig, axes = plt.subplots(
+        len(cases), 3, figsize=(15, panel_height(first) * len(cases)), squeeze=False
+    )
+    for row, (title, case) in zip(axes, cases.items(), strict=True):
+        for ax, output in zip(row, SENSITIVITY_OUTPUTS, strict=True):
+            heading = f"{title}: {OUTPUT_TITLES[output]}"
+            if output == "static" or case["skids"]:
+                index_panel(ax, case["outputs"][output], "sobol", heading)
+            else:  # rounding's variance has indices too, and they mean nothing
+                ax.set_title(heading, fontsize=9)
+                ax.text(0.5, 0.5, f"no skid: wear at most {case['prespun_max']:.1g} N s\n"
+                        "(rounding), so no indices", ha="center", va="center",
+                        transform=ax.transAxes)  # fmt: skip
+                ax.set_axis_off()
+    axes[0][0].legend(fontsize=8, frameon=False, loc="lower right")
+    fig.suptitle(
+        f"Sobol' indices, every physical parameter, touchdown speed and sink rate ±20 % "
+        f"({first['samples']} Saltelli groups of {first['group']} landings)"
+    )
     _save(fig, path)

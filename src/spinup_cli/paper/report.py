@@ -23,13 +23,16 @@ def _switches(row):
     return ", ".join(f"{k} = {row[k]}" for k in SWITCHES)
 
 
-def build(table3, table4, static_run, prespun_run, touchdown_load):
+def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity):
     """The report's Markdown text.
 
     table3, table4: the sweep DataFrames of configs/table3.toml and table4.toml
     (default switches); static_run, prespun_run: run_landing results at the
     baseline point with s0 = 1 and s0 = 0, the pre-spun one with its history;
-    touchdown_load: F_R at t = 0 [N] (parameters.derived_values).
+    touchdown_load: F_R at t = 0 [N] (parameters.derived_values);
+    sensitivity: the analyses of configs/sensitivity.toml under the default
+    switches and under the closest combination, as paper.analysis.sensitivity_case
+    gives them (the second must have run under the ranking's closest).
     """
     wear3 = pivot(table3, "slip_ratio", "touchdown_speed")
     wear4 = pivot(table4, "slip_ratio", "sink_rate")
@@ -38,6 +41,7 @@ def build(table3, table4, static_run, prespun_run, touchdown_load):
     ranking = switch_ranking()
     default = next(r for r in ranking if all(r[k] == v[0] for k, v in SWITCHES.items()))
     best = ranking[0]
+    _check_switches(sensitivity, {k: v[0] for k, v in SWITCHES.items()}, best)
     static = static_run.summary
     prespun = prespun_run.summary
     ratio = prespun["wear"] / static["wear"]
@@ -63,6 +67,7 @@ def build(table3, table4, static_run, prespun_run, touchdown_load):
         f"{best['mean_error']:.1%}, largest {best['max_error']:.1%}.",
         f"- Pre-spun (s0 = 0) to static (s0 = 1) wear at 75.6 m/s, 2 m/s: {ratio:.2%} "
         f"(paper: {PRESPUN_RATIO:.2%}).",
+        _sensitivity_headline(sensitivity[0]),
         f"- Spin-up time of a static wheel (first |λ| <= 0.01): {static['spinup_time']:.4f} s "
         f"(Besselink's measured B747-400 wheel: about {BESSELINK_SPINUP_TIME} s).",
         f"- Wear against initial slip at 75.6 m/s: quadratic fit R² = {r2:.5f} "
@@ -117,6 +122,7 @@ def build(table3, table4, static_run, prespun_run, touchdown_load):
         f"{paper_fit[1]:+.1f} s0 {paper_fit[2]:+.1f} (R² = {paper_r2:.5f}). Fig. 9 shows "
         "the fit against initial wheel speed.",
         "",
+        *_sensitivity_section(sensitivity, best),
         "## How the figures were made",
         "",
         "- Fig. 3: μ against slip ratio as the steady state of the lumped LuGre model "
@@ -144,6 +150,118 @@ def build(table3, table4, static_run, prespun_run, touchdown_load):
         "",
     ]
     return "\n".join(out)
+
+
+def _check_switches(cases, default, best):
+    """Refuse analyses run under other switches than the report says."""
+    wanted = (default, {k: best[k] for k in SWITCHES})
+    for case, switches in zip(cases, wanted, strict=True):
+        ran = {k: case["switches"][k] for k in SWITCHES}
+        if ran != switches:
+            raise ValueError(
+                f"a sensitivity file ran under {ran}, the report expects {switches}: "
+                "set CLOSEST in the Makefile to the ranking's closest combination"
+            )
+
+
+#: The inputs of configs/sensitivity.toml by what they describe, for the plain words.
+FRICTION = "friction."
+VERTICAL = ("aircraft.gear_stiffness", "aircraft.gear_damping", "tire.vertical_stiffness",
+            "tire.radius", "sink_rate")  # fmt: skip
+
+
+def _sensitivity_headline(case):
+    ranked = case["outputs"]["ratio"]["indices"]
+    top = ", ".join(f"{name} {values['ST']:.2f}" for name, values in list(ranked.items())[:4])
+    ratio = case["ratio"]
+    return (
+        f"- Under the default switches with every physical parameter, the touchdown speed and "
+        f"the sink rate ±20 %, that "
+        f"ratio spans {ratio['p5']:.2%} to {ratio['p95']:.2%} (5th to 95th percentile); its "
+        f"largest total Sobol' indices: {top}."
+    )
+
+
+def _sensitivity_section(cases, best):
+    default, closest = cases
+    first = default["indices"]
+    inputs = list(default["outputs"]["ratio"]["indices"])  # ranked by the ratio's ST
+    half = max(
+        entry["indices"][name]["ST_conf"] or 0.0
+        for case in cases
+        for output, entry in case["outputs"].items()
+        if output == "static" or case["skids"]
+        for name in inputs
+    )
+    header = ["input", *(f"{w}: {o}" for w in ("default", "closest")
+                         for o in ("static", "pre-spun", "ratio"))]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for name in inputs:
+        cells = []
+        for case in cases:
+            for output in ("static", "prespun", "ratio"):
+                shown = output == "static" or case["skids"]
+                value = case["outputs"][output]["indices"][name]["ST"] if shown else None
+                cells.append("–" if value is None else f"{value:.3f}")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    ratio = default["ratio"]
+    st = default["outputs"]["ratio"]["indices"]
+    friction = sum(v["ST"] for n, v in st.items() if n.startswith(FRICTION))
+    vertical = sum(v["ST"] for n, v in st.items() if n in VERTICAL)
+    where = (
+        "below every sample"
+        if ratio["min"] > PRESPUN_RATIO
+        else "above every sample"
+        if ratio["max"] < PRESPUN_RATIO
+        else "inside that range"
+    )
+    meaning = [
+        f"Under the default switches the pre-spun to static ratio runs from {ratio['min']:.2%} "
+        f"to {ratio['max']:.2%} over these ranges (5th to 95th percentile {ratio['p5']:.2%} to "
+        f"{ratio['p95']:.2%}, median {ratio['p50']:.2%}), so the paper's 1.07 % lies {where}; "
+        f"the total indices of the gear, the tire's radius and stiffness and the sink rate "
+        f"sum to {vertical:.2f} (an interaction counts in each of its inputs), the six "
+        f"friction parameters' to {friction:.3f}, so the ratio is decided by how the vertical "
+        "load builds at "
+        "touchdown (eq. 2), not by the LuGre coefficients the paper took from an anti-skid "
+        "braking study.",
+    ]
+    if closest["skids"]:
+        r = closest["ratio"]
+        meaning.append(
+            f"Under the closest combination the ratio runs from {r['min']:.2%} to "
+            f"{r['max']:.2%} (median {r['p50']:.2%})."
+        )
+    else:
+        meaning.append(
+            "Under the closest combination the pre-spun wheel does not skid in any sample (its "
+            f"wear is at most {closest['prespun_max']:.1g} N·s, rounding in λ(0)), so the ratio "
+            "is 0 whatever the parameters and has no indices: the paper's 1.07 % is a skid of "
+            "a size neither combination gives, and measuring its friction parameters better "
+            "would not bring it back."
+        )
+    return [
+        "## Which parameters decide the wear: Sobol' indices",
+        "",
+        "configs/sensitivity.toml varies each physical parameter of the baseline (aircraft "
+        "mass, gear stiffness and damping; tire radius, mass and vertical stiffness; rim "
+        "radius and mass; the six friction parameters) and the touchdown speed and sink "
+        "rate, each uniform over ±20 % of its baseline value; the number of wheels (a whole "
+        f"number) and g are held. Saltelli's sample of {first['samples']} groups of "
+        f"{first['group']} ({first['landings']} landings, `spinup sensitivity` with SALib), "
+        "each landing run as a static wheel (s0 = 1) and pre-spun (s0 = 0), under the default "
+        f"switches and under the closest combination ({_switches(best)}). The table gives "
+        "the total-order index ST of each output: the share of its variance that the input "
+        "explains, alone and with the others (first-order S1 and the intervals: `spinup "
+        f"summarize` of the files); the 95 % bootstrap half-widths are at most {half:.3f}. "
+        "Rows are ranked by the default ratio's ST; results/sensitivity.png shows both "
+        "indices.",
+        "",
+        *lines,
+        "",
+        " ".join(meaning),
+        "",
+    ]
 
 
 def _plain_words(default, best, ranking, ratio, spinup, touchdown_load, prespun_slip0):
