@@ -300,3 +300,21 @@ def test_parameter_sweeps_and_campaigns_on_the_cluster_are_the_local_file(cluste
     result = invoke("sweep", config, "--output", remote, *scheduler)
     assert result.exit_code == 0, result.output
     assert remote.read_bytes() == local.read_bytes()
+
+
+SENSITIVITY = (
+    "[solver]\nmax_step = 2e-3\n[sensitivity]\nsamples = 32\nseed = 3\n[sensitivity.inputs]\n"
+    '"aircraft.mass" = { min = 2.0e5, max = 2.8e5 }\ntouchdown_speed = { min = 70.0, max = 85.0 }\n'
+    "[sensitivity.compare]\nslip_ratio = [1.0, 0.0]\n"
+)
+
+
+def test_a_sensitivity_analysis_on_the_cluster_is_the_local_file(cluster, tmp_path):
+    config = tmp_path / "config.toml"
+    config.write_text(SENSITIVITY)
+    local, remote = tmp_path / "local.parquet", tmp_path / "remote.parquet"
+    assert invoke("sensitivity", config, "--output", local, "--quiet").exit_code == 0
+    result = invoke("sensitivity", config, "--output", remote, "--scheduler",
+                    cluster.scheduler_address)  # fmt: skip
+    assert result.exit_code == 0, result.output
+    assert remote.read_bytes() == local.read_bytes()

@@ -729,8 +729,8 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
     frame, units, axes, _ = _read_sweep(parquet_path)
     if "landing" in frame.columns:
         raise BadInput(
-            f"{parquet_path}: a campaign of sampled landings has no grid to tabulate; "
-            f"spinup summarize {parquet_path} gives its statistics"
+            f"{parquet_path}: sampled landings (a campaign or a sensitivity analysis) have no "
+            f"grid to tabulate; spinup summarize {parquet_path} gives their statistics"
         )
     if values not in frame.columns:
         raise BadInput(f"--values {values}: no such column; have {', '.join(frame.columns)}")
