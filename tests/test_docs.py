@@ -84,3 +84,9 @@ def test_the_readme_quick_start_is_what_the_commands_print(tmp_path):
     assert [timing.sub("", summary)] == [timing.sub("", line) for line in quick_start(sweep)]
     show = "spinup show t3.parquet --where slip_ratio=1 --rows sink_rate"
     assert spinup(*show.split()[1:], cwd=tmp_path)[0] == quick_start(show)
+
+
+def test_every_command_help_has_a_one_line_example():
+    for name in main.commands:
+        text = CliRunner().invoke(main, [name, "--help"]).output
+        assert re.search(rf"Example: spinup {name} \S", text), name
