@@ -37,13 +37,17 @@ def static_radius(p=B747):
     return p["R"] - p["m"] * p["g"] / p["n"] / p["kt"] / 3
 
 
-def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747):
-    """The landing as scipy takes it: ``(rhs, contact, y0)``, from docs/model.md."""
+def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
+    """The landing as scipy takes it: ``(rhs, contact, y0)``, from docs/model.md.
+
+    energy: also integrate the friction power F_x v_r and the drag's power
+    F_x v (two more states; without them, the model the benchmarks time).
+    """
     I = inertia(p)
     r_static = static_radius(p)
 
     def contact(y):
-        z, zd, w, zt, _ = y
+        z, zd, w, zt = y[:4]
         if vertical_load == "gear":
             F = max((p["c"] * zd + p["k"] * z) / p["n"], 0.0)
         else:
@@ -58,15 +62,19 @@ def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747):
     def rhs(t, y):
         F, re, lam, dzt, mu = contact(y)
         z, zd = y[0], y[1]
-        return [
+        rates = [
             zd,
             p["g"] - (p["c"] * zd + p["k"] * z) / p["m"],
             mu * F * re / I,
             dzt,
             F * abs(lam),
         ]
+        if energy:
+            rates += [mu * F * lam * v, mu * F * v]  # F_x v_r, and the drag's power F_x v
+        return rates
 
-    return rhs, contact, [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
+    y0 = [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
+    return rhs, contact, y0 + [0.0, 0.0] if energy else y0
 
 
 def landing(
@@ -80,8 +88,10 @@ def landing(
     p=B747,
     duration=2.0,
 ):
-    """Wear, spin-up time, peak load and peak |μ| of one landing, by DOP853."""
-    rhs, contact, y0 = model(s0, v, sink, vertical_load, limit, p)
+    """Wear, spin-up time, peaks, friction energy, the wheel's energy and the
+    drag's work of one landing, by DOP853. Peaks over a fine grid of the dense
+    output and the solver's own steps."""
+    rhs, contact, y0 = model(s0, v, sink, vertical_load, limit, p, energy=True)
 
     def spun_up(t, y):
         return abs(contact(y)[2]) - 0.01
@@ -105,9 +115,16 @@ def landing(
     times = np.union1d(sol.t, np.linspace(0, duration, 20001))
     states = sol.sol(times).T
     obs = [contact(y) for y in states]
+    drag = np.array([abs(o[4]) * o[0] for o in obs])
+    w0, w1 = y0[2], sol.y[2, -1]
     return dict(
         wear=sol.y[4, -1],
         spinup_time=t_spin,
         peak_load=max(o[0] for o in obs),
         peak_friction=max(abs(o[4]) for o in obs),
+        peak_drag=drag.max(),
+        peak_drag_time=times[drag.argmax()],
+        friction_energy=sol.y[5, -1],
+        wheel_energy=0.5 * inertia(p) * (w1**2 - w0**2),
+        drag_work=sol.y[6, -1],
     )

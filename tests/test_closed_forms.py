@@ -49,3 +49,25 @@ def test_friction_work_equals_rotational_energy():
     w = skid["wheel_speed"].to_numpy()
     energy = 0.5 * inertia() * (w[-1] ** 2 - w[0] ** 2)
     assert math.isclose(work, energy, rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("friction_limit", ['"none"', "0.3"])
+@pytest.mark.parametrize("vertical_load", ["gear", "static"])
+@pytest.mark.parametrize("s0", [1.0, 0.6])
+def test_the_heat_of_a_spin_up_at_a_constant_radius(s0, vertical_load, friction_limit):
+    """With r constant and the wheel rolling at the end, ω(T) = v / r, so the
+    wheel gains ½ I (v/r)² (2 s0 − s0²) and the contact turns ½ I (s0 v / r)²
+    into heat, whatever the friction law and the load history: a wheel from
+    rest turns exactly half the drag's work into heat. To the slip LuGre
+    leaves at the end of the run."""
+    config = parse_config(
+        f'[model]\nvertical_load = "{vertical_load}"\nrolling_radius = "static"\n'
+        f"friction_limit = {friction_limit}\n"
+        "[solver]\nrtol = 1e-10\natol = 1e-10\nmax_step = 1e-4\n"
+    )
+    result = run_landing(config, slip_ratio=s0, touchdown_speed=V).summary
+    I, r = inertia(), static_radius()
+    heat = 0.5 * I * (s0 * V / r) ** 2
+    gained = 0.5 * I * (V / r) ** 2 * (2 * s0 - s0**2)
+    assert math.isclose(result["friction_energy"], heat, rel_tol=1e-9)  # λ(T)² is ~1e-14
+    assert math.isclose(result["wheel_energy"], gained, rel_tol=1e-5)  # λ(T) is ~1e-7

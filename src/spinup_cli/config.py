@@ -69,6 +69,7 @@ class Tire(_Table):
     radius: float = Field(0.622, gt=0)  # m, unloaded
     mass: float = Field(110.0, ge=0)  # kg
     vertical_stiffness: float = Field(1.7e6, gt=0)  # N/m
+    tread_density: float | None = Field(None, gt=0)  # kg/m^3: adds the rubber mass worn
 
 
 class Rim(_Table):
@@ -96,6 +97,7 @@ class Model(_Table):
     wear_slip: Literal["abs", "signed", "positive"] = "abs"
     wear_coefficient: float | None = Field(None, gt=0)  # K [-]
     hardness: float | None = Field(None, gt=0)  # H [Pa]
+    energy_wear_coefficient: float | None = Field(None, gt=0)  # k_E [m^3/J]
 
     @field_validator("friction_limit", mode="before")
     @classmethod
@@ -503,6 +505,7 @@ PARAMETERS = {
     "tire.radius": ("m", "unloaded tire radius R"),
     "tire.mass": ("kg", "tire mass"),
     "tire.vertical_stiffness": ("N/m", "tire vertical stiffness k_t"),
+    "tire.tread_density": ("kg/m^3", "density of the tread rubber"),
     "rim.radius": ("m", "rim radius"),
     "rim.mass": ("kg", "rim mass"),
     "wheel.inertia": ("kg m^2", "wheel inertia I, given"),
@@ -518,6 +521,7 @@ PARAMETERS = {
     "model.wear_slip": ("-", "model switch: the slip in the wear integrand"),
     "model.wear_coefficient": ("-", "Archard wear coefficient K"),
     "model.hardness": ("Pa", "tire hardness H"),
+    "model.energy_wear_coefficient": ("m^3/J", "wear volume per joule of friction energy k_E"),
 }
 #: Parameter axes of strings: each value runs in a kernel of its own.
 SWITCH_AXES = ("model.vertical_load", "model.rolling_radius", "model.wear_slip")
@@ -1059,17 +1063,12 @@ def _sensitivity(raw, config, data, text, source):
 
 def _result_columns(config, varied):
     """The number columns of results an analysis can take as outputs."""
-    from .landing import COLUMN_UNITS
+    from .landing import column_kind, result_columns
 
-    volume = config.model.wear_coefficient is not None or bool(
-        {"model.wear_coefficient", "model.hardness"} & set(varied)
-    )
     return [
         name
-        for name in COLUMN_UNITS
-        if name not in AXES
-        and name not in ("status", "tire_bottomed")
-        and (name != "wear_volume" or volume)
+        for name in result_columns(config, varied)
+        if name not in AXES and column_kind(name) in ("float", "int")
     ]
 
 

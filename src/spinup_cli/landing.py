@@ -21,7 +21,9 @@ from .parameters import (
     model_from_values,
     parameter_values,
     solver_settings,
+    static_values,
 )
+from .physics.energy import energy_wear_volume, rubber_mass, wheel_energy
 from .physics.tire import initial_wheel_speed
 from .physics.wear import wear_volume
 
@@ -33,9 +35,16 @@ COLUMN_UNITS = {
     "initial_wheel_speed": "rad/s",
     "wear": "N s",
     "wear_volume": "m^3",
+    "rubber_mass": "kg",
+    "energy_wear_volume": "m^3",
+    "energy_rubber_mass": "kg",
     "spinup_time": "s",
     "peak_load": "N",
     "peak_friction": "-",
+    "peak_drag": "N",
+    "peak_drag_time": "s",
+    "friction_energy": "J",
+    "wheel_energy": "J",
     "steps": "-",
     "rejected_steps": "-",
     "status": "-",
@@ -50,10 +59,18 @@ COLUMN_DESCRIPTIONS = {
     "initial_wheel_speed": "wheel speed omega(0) = (1 - s0) v / r_e,static",
     "wear": "normalized Archard wear V_N: the integral of F_R |lambda| over the run",
     "wear_volume": "Archard wear volume K V_N v / H",
+    "rubber_mass": "tread mass worn away, wear_volume times [tire] tread_density",
+    "energy_wear_volume": "wear volume from the friction energy, k_E friction_energy",
+    "energy_rubber_mass": "tread mass worn away, energy_wear_volume times [tire] tread_density",
     "spinup_time": "first time |lambda| <= 0.01; NaN with status ok when the wheel has "
     "not spun up within [solver] duration",
     "peak_load": "largest vertical tire load F_R over the accepted steps",
     "peak_friction": "largest |mu| over the accepted steps",
+    "peak_drag": "largest drag |F_x| = |mu| F_R over the accepted steps",
+    "peak_drag_time": "when peak_drag occurs, from touchdown",
+    "friction_energy": "the integral of F_x v_r: friction work the wheel does not take, heat at "
+    "the contact patch",
+    "wheel_energy": "kinetic energy the wheel gained, I (omega(T)^2 - omega(0)^2) / 2",
     "steps": "accepted integration steps",
     "rejected_steps": "rejected integration steps",
     "status": '"ok", or why the point failed (its physical results are then NaN)',
@@ -74,17 +91,48 @@ HISTORY_UNITS = {
     "strut_compression": "m",
     "strut_velocity": "m/s",
     "bristle_deflection": "m",
+    "friction_power": "W",
 }
 assert tuple(HISTORY_UNITS) == HISTORY_COLUMNS
+
+#: Columns given only with the parameters they need: column -> groups of
+#: parameter names, each group met when one of its names is set or varied.
+OPTIONAL_COLUMNS = {
+    "wear_volume": (("model.wear_coefficient", "model.hardness"),),
+    "rubber_mass": (("model.wear_coefficient", "model.hardness"), ("tire.tread_density",)),
+    "energy_wear_volume": (("model.energy_wear_coefficient",),),
+    "energy_rubber_mass": (("model.energy_wear_coefficient",), ("tire.tread_density",)),
+}
+#: The kernel's real outputs per landing, in the order it writes them (core.batch).
+REAL_OUTPUTS = (
+    "wear",
+    "spinup_time",
+    "peak_load",
+    "peak_friction",
+    "peak_drag",
+    "peak_drag_time",
+    "friction_energy",
+    "final_wheel_speed",
+)
+
+
+def result_columns(config, varied=None):
+    """The columns of COLUMN_UNITS this config gives, in file order: the
+    optional ones (:data:`OPTIONAL_COLUMNS`) where their parameters are set in
+    its tables or ``varied`` (default: the parameters its rows vary)."""
+    values = parameter_values(config)
+    varied = config.varied if varied is None else varied
+
+    def met(group):
+        return any(values[name] is not None or name in varied for name in group)
+
+    return [c for c in COLUMN_UNITS if all(map(met, OPTIONAL_COLUMNS.get(c, ())))]
 
 
 def output_columns(config):
     """The sweep columns this config produces, in file order: its parameter
-    axes first, then those of COLUMN_UNITS (wear_volume only with K and H)."""
-    has_volume = config.model.wear_coefficient is not None or any(
-        name in config.varied for name in ("model.wear_coefficient", "model.hardness")
-    )
-    base = [c for c in COLUMN_UNITS if c != "wear_volume" or has_volume]
+    axes first, then :func:`result_columns`."""
+    base = result_columns(config)
     if config.sampled is None:
         return [*config.parameter_axes, *base]
     # A campaign or an analysis: which landing, its inputs and compare key, then the rest.
@@ -179,7 +227,7 @@ def _integrate(model, solver, speeds, sinks, omega0, width, abort):
     # has a kernel (and a module) of its own (core.lanes).
     integrate_points = batch_kernel(model)
     n = speeds.shape[0]
-    real = np.empty((n, 4))
+    real = np.empty((n, len(REAL_OUTPUTS)))
     ints = np.empty((n, 3), dtype=np.int64)
     integrate_points(
         model,
@@ -217,7 +265,7 @@ def solve_points(problem, points, width=None, abort=None):
     n = speed.shape[0]
     switches = [name for name in problem.parameters if name in SWITCH_AXES]
     omega0 = np.empty(n)
-    real = np.empty((n, 4))
+    real = np.empty((n, len(REAL_OUTPUTS)))
     ints = np.empty((n, 3), dtype=np.int64)
     for index in _switch_groups(points, switches):
         group = {
@@ -280,31 +328,38 @@ def _columns(problem, points, values, omega0, real, ints):
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
     real[ints[:, 2] != STATUS_OK] = np.nan
+    out = dict(zip(REAL_OUTPUTS, real.T.copy(), strict=True))
+    speed = points["touchdown_speed"]
     columns = {name: points[name] for name in ("landing", *problem.parameters) if name in points}
     columns.update(
         slip_ratio=points["slip_ratio"],
-        touchdown_speed=points["touchdown_speed"],
+        touchdown_speed=speed,
         sink_rate=points["sink_rate"],
         initial_wheel_speed=omega0,
-        wear=real[:, 0].copy(),
-    )
-    coefficient, hardness = values["model.wear_coefficient"], values["model.hardness"]
-    if coefficient is not None:
-        columns["wear_volume"] = wear_volume(
-            real[:, 0], points["touchdown_speed"], coefficient, hardness
-        )
-    columns.update(
-        spinup_time=real[:, 1].copy(),
-        peak_load=real[:, 2].copy(),
-        peak_friction=real[:, 3].copy(),
+        **{name: out[name] for name in REAL_OUTPUTS[:6]},
+        friction_energy=out["friction_energy"],
+        wheel_energy=wheel_energy(static_values(values)[2], out["final_wheel_speed"], omega0),
         steps=ints[:, 0].copy(),
         rejected_steps=ints[:, 1].copy(),
         status=np.array([STATUS_MESSAGES[int(code)] for code in ints[:, 2]], dtype=object),
         # Deflection F_R / k_t (eqs. 3-8) past the section R - rim radius, at
         # the largest load; false where the point failed (no peak load).
-        tire_bottomed=real[:, 2] > bottoming_load(values),
+        tire_bottomed=out["peak_load"] > bottoming_load(values),
     )
-    return columns
+    coefficient, density = values["model.wear_coefficient"], values["tire.tread_density"]
+    if coefficient is not None:
+        volume = wear_volume(out["wear"], speed, coefficient, values["model.hardness"])
+        columns["wear_volume"] = volume
+        if density is not None:
+            columns["rubber_mass"] = rubber_mass(volume, density)
+    if values["model.energy_wear_coefficient"] is not None:
+        volume = energy_wear_volume(out["friction_energy"], values["model.energy_wear_coefficient"])
+        columns["energy_wear_volume"] = volume
+        if density is not None:
+            columns["energy_rubber_mass"] = rubber_mass(volume, density)
+    # In file order: the columns that say what ran, then COLUMN_UNITS's.
+    order = [name for name in columns if name not in COLUMN_UNITS] + list(COLUMN_UNITS)
+    return {name: columns[name] for name in order if name in columns}
 
 
 @dataclass(frozen=True)
@@ -356,18 +411,19 @@ def run_landing(
     # of no duration has the same types and takes no step.
     nothing = problem.solver._replace(duration=0.0)
     integrate_landing(problem.model, nothing, *arguments[2:], False, abort.array)
-    stats, counts, rows, wear = call_interruptibly(
+    stats, counts, rows, state = call_interruptibly(
         integrate_landing, abort, *arguments, history, abort.array
     )
     abort.raise_if_set()
-    peak_load, peak_mu, spin = stats
+    peak_load, peak_mu, spin, peak_drag, drag_time = stats
     landing = {name: np.array([getattr(point, name)]) for name in AXES}
     columns = _columns(
         dataclasses.replace(problem, parameters=()),
         landing,
         problem.values,
         np.array([omega0]),
-        np.array([[wear, spin, peak_load, peak_mu]]),
+        # As the batched kernel writes them (REAL_OUTPUTS): V_N, E_f and ω(T) from the state.
+        np.array([[state[4], spin, peak_load, peak_mu, peak_drag, drag_time, state[5], state[2]]]),
         counts.reshape(1, 3).copy(),
     )
     summary = {

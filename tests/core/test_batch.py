@@ -20,7 +20,7 @@ from spinup_cli.core.types import (
     STATUS_OK,
 )
 from spinup_cli.grid import Grid
-from spinup_cli.landing import Problem, solve_points
+from spinup_cli.landing import REAL_OUTPUTS, Problem, solve_points
 from spinup_cli.parameters import landing_model, solver_settings
 
 SOLVERS = [
@@ -45,8 +45,10 @@ ALL_STATUSES = {
 
 
 def single(p, s, speed, sink, omega0):
-    stats, counts, _, wear = integrate_landing(p, s, speed, sink, omega0, False, NO_ABORT)
-    return np.array([wear, stats[2], stats[0], stats[1]]), counts
+    """One landing by the one-landing kernel, its results in the batched kernel's order."""
+    stats, counts, _, state = integrate_landing(p, s, speed, sink, omega0, False, NO_ABORT)
+    spin, peaks = stats[2], (stats[0], stats[1], stats[3], stats[4])
+    return np.array([state[4], spin, *peaks, state[5], state[2]]), counts
 
 
 def mixed_batch(n, seed, width):
@@ -61,7 +63,7 @@ def mixed_batch(n, seed, width):
     speeds = rng.uniform(60, 100, n)
     sinks = rng.uniform(0.5, 3.0, n)
     omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
-    real = np.empty((n, 4))
+    real = np.empty((n, len(REAL_OUTPUTS)))
     ints = np.empty((n, 3), dtype=np.int64)
     integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return p, solvers, which, speeds, sinks, omega0s, real, ints

@@ -36,7 +36,7 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     prespun = run_landing(config, slip_ratio=0.0, history=True)
     frames = sensitivity_files(tmp_path)
     cases = [sensitivity_case(frame) for frame in frames]
-    text = build(table3, table4, static, prespun, 684125.0, cases)
+    text = build(table3, table4, static, prespun, 684125.0, cases, "configs/baseline.toml")
     ours = table3.pivot_table(index="slip_ratio", columns="touchdown_speed", values="wear")
     mean = np.abs(ours.to_numpy() / TABLE3_WEAR - 1).mean()
     headline = re.search(r"default switches .*?mean \|relative error\| ([\d.]+)%", text)
@@ -59,8 +59,12 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     indices = json.loads(default.attrs["spinup"]["sensitivity"])["results"]
     sink = [entry["indices"]["sink_rate"]["ST"] for entry in indices]
     assert f"| sink_rate | {sink[0]:.3f} | {sink[1]:.3f} | {sink[2]:.3f} | " in text
+    # The loads section's first column is the default static wheel.
+    assert f"| peak drag F_x [kN] | {static.summary['peak_drag'] / 1e3:.1f} |" in text
+    heat = f"| friction energy (heat) [kJ] | {static.summary['friction_energy'] / 1e3:.2f} |"
+    assert heat in text
     with pytest.raises(ValueError, match="set CLOSEST in the Makefile"):
-        build(table3, table4, static, prespun, 684125.0, cases[::-1])
+        build(table3, table4, static, prespun, 684125.0, cases[::-1], "configs/baseline.toml")
     figure = tmp_path / "sensitivity.png"
     figures.sensitivity({"default": cases[0], "closest": cases[1]}, figure)
     assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and figure.stat().st_size > 10_000

@@ -20,12 +20,15 @@ from .dopri import (
     OBS_LOAD,
     OBS_MU,
     OBS_SLIP,
+    PEAK_DRAG,
+    PEAK_DRAG_TIME,
     PEAK_FRICTION,
     PEAK_LOAD,
     REJECT,
     REJECTED,
     SOLUTION,
     SPINUP_TIME,
+    STATS,
     STATUS,
     STEPS,
     accept,
@@ -100,16 +103,20 @@ def take_plain_steps(
             K[0, i, lane] = K[SOLUTION, i, lane] if take else K[0, i, lane]
     for lane in range(lanes):
         take = plain[lane]
-        load, friction = raised_peaks(
+        load, friction, drag, raised = raised_peaks(
             stats[PEAK_LOAD, lane],
             stats[PEAK_FRICTION, lane],
+            stats[PEAK_DRAG, lane],
             obs[OBS_LOAD, lane],
             obs[OBS_MU, lane],
         )
+        t_end = t[lane] + h[lane]
         stats[PEAK_LOAD, lane] = load if take else stats[PEAK_LOAD, lane]
         stats[PEAK_FRICTION, lane] = friction if take else stats[PEAK_FRICTION, lane]
+        stats[PEAK_DRAG, lane] = drag if take else stats[PEAK_DRAG, lane]
+        stats[PEAK_DRAG_TIME, lane] = t_end if take & raised else stats[PEAK_DRAG_TIME, lane]
         counts[STEPS, lane] += 1 if take else 0
-        t[lane] = t[lane] + h[lane] if take else t[lane]
+        t[lane] = t_end if take else t[lane]
         grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
         h[lane] = grown if take else h[lane]
     return others
@@ -127,7 +134,8 @@ def integrate_points(
     ``solvers[solver_of[k]]``, so fixed-step and adaptive lanes, or lanes of
     different tolerances, can run side by side (a sweep passes one).
     speeds [m/s], sink_rates [m/s], omega0s [rad/s]: 1-D arrays of length n.
-    Writes ``real_out[k] = (wear, spinup_time, peak_load, peak_friction)`` and
+    Writes ``real_out[k] = (wear, spinup_time, peak_load, peak_friction,
+    peak_drag, peak_drag_time, friction_energy, final wheel speed)`` and
     ``int_out[k] = (steps, rejected_steps, status)``. abort: a one-element
     int64 array; another thread sets it non-zero to stop at the next step,
     the outputs then incomplete (the caller discards them).
@@ -139,7 +147,7 @@ def integrate_points(
     S = np.zeros((STATE_SIZE, lanes))
     K = np.zeros((7, STATE_SIZE, lanes))
     obs = np.zeros((3, lanes))
-    stats = np.zeros((3, lanes))
+    stats = np.zeros((STATS, lanes))
     counts = np.zeros((3, lanes), dtype=np.int64)
     # The solver settings of each lane's landing, as arrays the vectorised
     # passes can read.
@@ -243,8 +251,8 @@ def integrate_points(
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
                         record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S)
-                    accept(Y, Y_new, K, obs, lane, stats, counts)
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
+                    accept(Y, Y_new, K, obs, lane, stats, counts, t[lane])
                     finished = not t[lane] < s.duration
                 h[lane] = h_next
                 if not finished and out_of_steps(
@@ -257,6 +265,10 @@ def integrate_points(
                 real_out[k, 1] = stats[SPINUP_TIME, lane]
                 real_out[k, 2] = stats[PEAK_LOAD, lane]
                 real_out[k, 3] = stats[PEAK_FRICTION, lane]
+                real_out[k, 4] = stats[PEAK_DRAG, lane]
+                real_out[k, 5] = stats[PEAK_DRAG_TIME, lane]
+                real_out[k, 6] = Y[5, lane]
+                real_out[k, 7] = Y[2, lane]
                 int_out[k, 0] = counts[STEPS, lane]
                 int_out[k, 1] = counts[REJECTED, lane]
                 int_out[k, 2] = counts[STATUS, lane]

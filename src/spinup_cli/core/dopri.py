@@ -19,7 +19,7 @@ import numpy as np
 
 from ._jit import inline, jit
 from .lanes import lane_model
-from .rhs import RHS_INPUTS, STATE_SIZE, contact, rates
+from .rhs import CONTROLLED, RHS_INPUTS, STATE_SIZE, contact, friction_power, rates
 from .types import (
     HISTORY_COLUMNS,
     METHOD_FIXED,
@@ -98,7 +98,8 @@ ACCEPT, REJECT, FAIL = 0, 1, 2
 # (integers). Helpers take the whole array and the lane: a view per call costs
 # more than the arithmetic it carries; lanes along the last axis let loops over
 # lanes vectorise.
-PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME = 0, 1, 2
+PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME, PEAK_DRAG, PEAK_DRAG_TIME = 0, 1, 2, 3, 4
+STATS = 5
 STEPS, REJECTED, STATUS = 0, 1, 2
 # Observables of the last evaluation, a column per lane (see rhs.rates).
 OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
@@ -115,7 +116,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
     touchdown and at the end of a step (FSAL).
     """
     for lane in range(first, stop):
-        d0, d1, d2, d3, d4, load, slip, mu = rates(
+        d0, d1, d2, d3, d4, d5, load, slip, mu = rates(
             S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], lane_model(p, lane)
         )
         out[0, lane] = d0
@@ -123,6 +124,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
         out[2, lane] = d2
         out[3, lane] = d3
         out[4, lane] = d4
+        out[5, lane] = d5
         if observed:
             obs[OBS_LOAD, lane] = load
             obs[OBS_SLIP, lane] = slip
@@ -172,26 +174,27 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
 def initial_step(Y, K, lane, speeds, p, s, S, obs):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice).
 
-    Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch.
+    Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch. Norms over the
+    CONTROLLED components, as the error estimate.
     """
     d0 = 0.0
     d1 = 0.0
-    for i in range(STATE_SIZE):
+    for i in range(CONTROLLED):
         scale = s.atol + abs(Y[i, lane]) * s.rtol
         d0 += (Y[i, lane] / scale) ** 2
         d1 += (K[0, i, lane] / scale) ** 2
-    d0 = math.sqrt(d0 / STATE_SIZE)
-    d1 = math.sqrt(d1 / STATE_SIZE)
+    d0 = math.sqrt(d0 / CONTROLLED)
+    d1 = math.sqrt(d1 / CONTROLLED)
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, s.duration)
     for i in range(STATE_SIZE):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
     evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1)
     d2 = 0.0
-    for i in range(STATE_SIZE):
+    for i in range(CONTROLLED):
         scale = s.atol + abs(Y[i, lane]) * s.rtol
         d2 += ((K[1, i, lane] - K[0, i, lane]) / scale) ** 2
-    d2 = math.sqrt(d2 / STATE_SIZE) / h0
+    d2 = math.sqrt(d2 / CONTROLLED) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -200,19 +203,27 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
 
 
 @inline
-def raised_peaks(peak_load, peak_friction, load, mu):
-    """The peaks ``(F_R [N], |μ| [-])`` once a state with ``load`` [N] and ``mu`` [-] is passed."""
-    return max(peak_load, load), max(peak_friction, abs(mu))
+def raised_peaks(peak_load, peak_friction, peak_drag, load, mu):
+    """The peaks ``(F_R [N], |μ| [-], |F_x| [N])`` once a state with ``load`` [N]
+    and ``mu`` [-] is passed, and whether it raised the drag's (scalars)."""
+    drag = abs(mu) * load
+    return max(peak_load, load), max(peak_friction, abs(mu)), max(peak_drag, drag), drag > peak_drag
 
 
 @inline
-def observe(obs, lane, stats):
-    """Fold the observables of the lane's last evaluation into its peaks."""
-    load, friction = raised_peaks(
-        stats[PEAK_LOAD, lane], stats[PEAK_FRICTION, lane], obs[OBS_LOAD, lane], obs[OBS_MU, lane]
+def observe(obs, lane, stats, t):
+    """Fold the observables of the lane's last evaluation, at time ``t`` [s], into its peaks."""
+    load, friction, drag, raised = raised_peaks(
+        stats[PEAK_LOAD, lane],
+        stats[PEAK_FRICTION, lane],
+        stats[PEAK_DRAG, lane],
+        obs[OBS_LOAD, lane],
+        obs[OBS_MU, lane],
     )
     stats[PEAK_LOAD, lane] = load
     stats[PEAK_FRICTION, lane] = friction
+    stats[PEAK_DRAG, lane] = drag
+    stats[PEAK_DRAG_TIME, lane] = t if raised else stats[PEAK_DRAG_TIME, lane]
 
 
 @inline
@@ -225,7 +236,9 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
     stats[PEAK_LOAD, lane] = -np.inf
     stats[PEAK_FRICTION, lane] = -np.inf
-    observe(obs, lane, stats)
+    stats[PEAK_DRAG, lane] = -np.inf
+    stats[PEAK_DRAG_TIME, lane] = 0.0
+    observe(obs, lane, stats, 0.0)
     stats[SPINUP_TIME, lane] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
     counts[STEPS, lane] = 0
     counts[REJECTED, lane] = 0
@@ -241,14 +254,16 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
     """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
 
     ``check[lane]`` sums the new state and its derivative: it is finite only if
-    all of them are (NaN and inf propagate). One loop over lanes, the
-    components and stages unrolled inside it, the zero weight of K_2 skipped.
+    all of them are (NaN and inf propagate). The error weighs the CONTROLLED
+    components. One loop over lanes, the components and stages unrolled
+    inside it, the zero weight of K_2 skipped.
     """
     for lane in range(Y.shape[1]):
         total = 0.0
         sum_sq = 0.0
         for i in range(STATE_SIZE):
             total += Y_new[i, lane] + K[SOLUTION, i, lane]
+        for i in range(CONTROLLED):
             acc = ERROR[0] * K[0, i, lane]
             for j in range(1, 7):
                 if ERROR[j] != 0.0:
@@ -257,7 +272,7 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
             e = h[lane] * acc / scale
             sum_sq += e * e
         check[lane] = total
-        err[lane] = math.sqrt(sum_sq / STATE_SIZE)
+        err[lane] = math.sqrt(sum_sq / CONTROLLED)
 
 
 @inline
@@ -368,8 +383,8 @@ def record_spinup(Y, K, lane, t, h, speed, p, stats, S):
 
 
 @inline
-def accept(Y, Y_new, K, obs, lane, stats, counts):
-    """Take the lane's step: peaks from the FSAL stage, ``Y = Y_new``.
+def accept(Y, Y_new, K, obs, lane, stats, counts, t_end):
+    """Take the lane's step, which ends at ``t_end`` [s]: peaks from the FSAL stage, ``Y = Y_new``.
 
     Straight-line on purpose, and the spin-up search kept out of it: numba
     counts references to every array an inlined helper takes, and only
@@ -377,7 +392,7 @@ def accept(Y, Y_new, K, obs, lane, stats, counts):
     bisection loop inside, they cost more than the whole step.
     """
     counts[STEPS, lane] += 1
-    observe(obs, lane, stats)
+    observe(obs, lane, stats, t_end)
     for i in range(STATE_SIZE):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
@@ -404,6 +419,7 @@ def record_row(history, row, t, Y, speed, p):
     history[row, 8] = Y[0, 0]
     history[row, 9] = Y[1, 0]
     history[row, 10] = Y[3, 0]
+    history[row, 11] = friction_power(mu * load, vr)
     return history
 
 
@@ -417,12 +433,12 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     another thread sets non-zero to stop the integration at the next step
     (the results are then incomplete, and the caller discards them).
 
-    Returns ``(stats, counts, history, wear)``: stats = (peak_load [N],
-    peak_friction [-], spinup_time [s]), counts = (steps, rejected_steps,
-    status), history with the columns of :data:`~.types.HISTORY_COLUMNS` (no
-    rows unless record), wear V_N [N s]. Peaks are over the accepted steps;
-    the spin-up time is located on the dense output, NaN if |λ| never falls
-    to 0.01.
+    Returns ``(stats, counts, history, state)``: stats = (peak_load [N],
+    peak_friction [-], spinup_time [s], peak_drag [N], peak_drag_time [s]),
+    counts = (steps, rejected_steps, status), history with the columns of
+    :data:`~.types.HISTORY_COLUMNS` (no rows unless record), state the final
+    ``(z, ż, ω, z̃, V_N, E_f)``. Peaks are over the accepted steps; the spin-up
+    time is located on the dense output, NaN if |λ| never falls to 0.01.
     """
     Y = np.empty((STATE_SIZE, 1))
     Y_new = np.empty((STATE_SIZE, 1))
@@ -435,7 +451,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     rtol = np.full(1, s.rtol)
     err = np.empty(1)
     check = np.empty(1)
-    stats = np.empty((3, 1))
+    stats = np.empty((STATS, 1))
     counts = np.zeros((3, 1), dtype=np.int64)
     capacity = int(min(s.duration / min(s.max_step, s.step), 1e6)) + 2 if record else 0
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
@@ -465,8 +481,8 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         if outcome == ACCEPT:
             if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
                 record_spinup(Y, K, 0, t, h[0], speed, p, stats, S)
-            accept(Y, Y_new, K, obs, 0, stats, counts)
             t = s.duration if last else t + h[0]
+            accept(Y, Y_new, K, obs, 0, stats, counts, t)
             if record:
                 history = record_row(history, rows, t, Y, speed, p)
                 rows += 1
@@ -474,4 +490,4 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         if t < s.duration and out_of_steps(counts[STEPS, 0], counts[REJECTED, 0], s.max_steps):
             counts[STATUS, 0] = STATUS_MAX_STEPS
             break
-    return stats[:, 0].copy(), counts[:, 0].copy(), history[:rows], Y[4, 0]
+    return stats[:, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()

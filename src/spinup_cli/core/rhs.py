@@ -1,15 +1,20 @@
 """The landing's right-hand side, assembled from the physics modules.
 
-State ``y = (z, ż, ω, z̃, V_N)``: strut compression [m], its rate [m/s], wheel
-speed [rad/s], LuGre bristle deflection [m], normalized wear [N s].
+State ``y = (z, ż, ω, z̃, V_N, E_f)``: strut compression [m], its rate [m/s],
+wheel speed [rad/s], LuGre bristle deflection [m], normalized wear [N s],
+friction energy ∫ F_x v_r dt [J].
 """
 
-from ..physics import friction, gear, tire, wear, wheel
+from ..physics import energy, friction, gear, tire, wear, wheel
 from ._jit import inline
 from .types import LOAD_GEAR, RADIUS_DYNAMIC
 
-STATE_SIZE = 5
-RHS_INPUTS = 4  # the wear V_N, last, is no input of the right-hand side
+STATE_SIZE = 6
+RHS_INPUTS = 4  # the wear V_N and the friction energy E_f are no inputs of the right-hand side
+# The components the step control weighs: all but E_f. The friction energy is
+# a quadrature of the state the step control already holds to its tolerances;
+# weighing it too would change every step, and so every other result.
+CONTROLLED = 5
 
 strut_force = inline(gear.strut_force)
 strut_acceleration = inline(gear.strut_acceleration)
@@ -22,6 +27,7 @@ bristle_rate = inline(friction.bristle_rate)
 friction_coefficient = inline(friction.friction_coefficient)
 wheel_acceleration = inline(wheel.wheel_acceleration)
 wear_rate = inline(wear.wear_rate)
+friction_power = inline(energy.friction_power)
 
 
 @inline
@@ -53,17 +59,19 @@ def contact(z, zdot, omega, bristle, speed, p):
 def rates(z, zdot, omega, bristle, speed, p):
     """Time derivatives of the state and what the integrator observes there.
 
-    Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, load [N], slip [-], mu [-])``: the
-    observables come free with the derivatives, so the FSAL stage at the end of
-    a step also gives that step's peaks and slip.
+    Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, load [N], slip [-], mu [-])``:
+    the observables come free with the derivatives, so the FSAL stage at the
+    end of a step also gives that step's peaks and slip.
     """
-    strut, load, radius, _, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
+    strut, load, radius, vr, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
+    drag = mu * load  # F_x
     return (
         zdot,
         strut_acceleration(strut, p.mass, p.gravity),  # eq. 1
-        wheel_acceleration(mu * load, radius, p.inertia),  # eqs. 21-22
+        wheel_acceleration(drag, radius, p.inertia),  # eqs. 21-22
         dbristle,
         wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26
+        friction_power(drag, vr),
         load,
         slip,
         mu,

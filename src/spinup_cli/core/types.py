@@ -45,6 +45,7 @@ HISTORY_COLUMNS = (
     "strut_compression",  # m
     "strut_velocity",  # m/s
     "bristle_deflection",  # m
+    "friction_power",  # W
 )
 
 

@@ -51,7 +51,8 @@ def main(argv):
             prespun = run_landing(config, slip_ratio=0.0, history=True)
             load = derived_values(config)["touchdown_load"]
             cases = [sensitivity_case(frame) for frame in frames[2:4]]
-            tmp.write_text(report.build(frames[0], frames[1], static, prespun, load, cases))
+            text = report.build(frames[0], frames[1], static, prespun, load, cases, BASELINE)
+            tmp.write_text(text)
         else:
             sys.exit(f"unknown target {target!r}; see the module's docstring")
 

@@ -5,8 +5,9 @@ import json
 
 import numpy as np
 
-from ..config import parse_config
+from ..config import load_config, parse_config
 from ..grid import axis_array
+from ..landing import run_landing
 from ..orchestration import sweep
 from .reference import TABLE3_SLIPS, TABLE3_SPEEDS, TABLE3_WEAR
 
@@ -130,3 +131,24 @@ def sensitivity_case(frame):
             **{f"p{q}": float(np.nanpercentile(ratio, q)) for q in (5, 50, 95)},
         },
     }
+
+
+def loads_and_energy(config_path, switches):
+    """The spin-up loads and energy of the baseline landing under ``switches``
+    (name -> value), for the static wheel (s0 = 1) and the pre-spun one (s0 = 0).
+
+    Returns per s0 the run's summary and the vertical load F_R [N] at the
+    moment of its peak drag, read from its time history (the peak is taken
+    at the end of an accepted step, so the history has that row).
+    """
+    overrides = [f"model.{key}={_toml(value)}" for key, value in switches.items()]
+    config = load_config(config_path, overrides)
+    cases = {}
+    for s0 in (1.0, 0.0):
+        result = run_landing(config, slip_ratio=s0, history=True)
+        history = result.history
+        row = int(np.argmin(np.abs(history["time"].to_numpy() - result.summary["peak_drag_time"])))
+        cases[s0] = dict(
+            result.summary, vertical_load_at_peak_drag=float(history["vertical_load"].iloc[row])
+        )
+    return cases

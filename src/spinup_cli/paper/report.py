@@ -2,7 +2,14 @@
 
 import numpy as np
 
-from .analysis import SWITCHES, pivot, quadratic_fit, relative_error, switch_ranking
+from .analysis import (
+    SWITCHES,
+    loads_and_energy,
+    pivot,
+    quadratic_fit,
+    relative_error,
+    switch_ranking,
+)
 from .reference import (
     BESSELINK_SPINUP_TIME,
     PRESPUN_RATIO,
@@ -23,7 +30,7 @@ def _switches(row):
     return ", ".join(f"{k} = {row[k]}" for k in SWITCHES)
 
 
-def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity):
+def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity, baseline):
     """The report's Markdown text.
 
     table3, table4: the sweep DataFrames of configs/table3.toml and table4.toml
@@ -32,7 +39,9 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity):
     touchdown_load: F_R at t = 0 [N] (parameters.derived_values);
     sensitivity: the analyses of configs/sensitivity.toml under the default
     switches and under the closest combination, as paper.analysis.sensitivity_case
-    gives them (the second must have run under the ranking's closest).
+    gives them (the second must have run under the ranking's closest);
+    baseline: the path of configs/baseline.toml, whose landing the loads
+    section runs under both switch combinations.
     """
     wear3 = pivot(table3, "slip_ratio", "touchdown_speed")
     wear4 = pivot(table4, "slip_ratio", "sink_rate")
@@ -123,6 +132,13 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity):
         "the fit against initial wheel speed.",
         "",
         *_sensitivity_section(sensitivity, best),
+        *_loads_section(
+            {
+                "default": loads_and_energy(baseline, {k: v[0] for k, v in SWITCHES.items()}),
+                "closest": loads_and_energy(baseline, {k: best[k] for k in SWITCHES}),
+            },
+            best,
+        ),
         "## How the figures were made",
         "",
         "- Fig. 3: μ against slip ratio as the steady state of the lumped LuGre model "
@@ -150,6 +166,82 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity):
         "",
     ]
     return "\n".join(out)
+
+
+#: 14 CFR 25.479(d)(1): the drag of the level landing with the largest vertical
+#: reaction is at least this fraction of it; 25.473(e): μ need not exceed 0.8.
+CFR_DRAG_RATIO, CFR_MU = 0.25, 0.8
+
+
+def _loads_section(runs, best):
+    """The spin-up drag, the vertical load at its peak, heat and the wheel's energy."""
+    columns = [(label, s0) for label in runs for s0 in (1.0, 0.0)]
+    names = {1.0: "static wheel", 0.0: "pre-spun"}
+    header = ["", *(f"{label}: {names[s0]}" for label, s0 in columns)]
+
+    def row(title, value, fmt):
+        cells = [format(value(runs[label][s0]), fmt) for label, s0 in columns]
+        return f"| {title} | " + " | ".join(cells) + " |"
+
+    lines = [
+        "| " + " | ".join(header) + " |",
+        "|" + "---|" * len(header),
+        row("peak drag F_x [kN]", lambda r: r["peak_drag"] / 1e3, ".1f"),
+        row("when [s]", lambda r: r["peak_drag_time"], ".4f"),
+        row("vertical load F_R then [kN]", lambda r: r["vertical_load_at_peak_drag"] / 1e3, ".1f"),
+        row(
+            "drag / vertical [-]", lambda r: r["peak_drag"] / r["vertical_load_at_peak_drag"], ".3f"
+        ),
+        row("friction energy (heat) [kJ]", lambda r: r["friction_energy"] / 1e3, ".2f"),
+        row("wheel energy [kJ]", lambda r: r["wheel_energy"] / 1e3, ".2f"),
+        row("peak vertical load [kN]", lambda r: r["peak_load"] / 1e3, ".1f"),
+    ]
+    default = runs["default"]
+    static, prespun = default[1.0], default[0.0]
+    ratio = static["peak_drag"] / static["vertical_load_at_peak_drag"]
+    at_touchdown = static["peak_drag_time"] == 0.0
+    archard = prespun["wear"] / static["wear"]
+    heat = prespun["friction_energy"] / static["friction_energy"]
+    text = [
+        f"Under the default switches the static wheel's spin-up drag peaks at "
+        f"{static['peak_drag'] / 1e3:.0f} kN, {ratio:.0%} of the vertical load at that moment"
+        + (
+            ", at touchdown itself: eq. 2 puts the damper's full force on the tire at t = 0, "
+            "where a real tire carries nothing yet, so this peak overstates the load."
+            if at_touchdown
+            else "."
+        ),
+        f"14 CFR 25.479(d)(1) asks for a drag of at least {CFR_DRAG_RATIO:.0%} of the largest "
+        f"vertical reaction, and 25.473(e) need not take μ above {CFR_MU}: the model's μ "
+        "saturates at its friction limit, so its drag-to-vertical ratio is that limit while "
+        "the tire slides.",
+        f"The pre-spun wheel's peak drag is {prespun['peak_drag'] / 1e3:.0f} kN "
+        f"({prespun['peak_drag'] / static['peak_drag']:.0%} of the static wheel's), and it "
+        f"turns {prespun['friction_energy'] / 1e3:.1f} kJ into heat against "
+        f"{static['friction_energy'] / 1e3:.1f} kJ; spinning it up takes "
+        f"{static['wheel_energy'] / 1e3:.1f} kJ, what a pre-spin device must supply instead.",
+        f"Pre-spun to static, Archard's V_N gives {archard:.2%} and the friction energy "
+        f"{heat:.2%}: the two wear measures "
+        + (
+            "agree within a tenth."
+            if abs(heat / archard - 1) < 0.1
+            else f"differ by a factor {max(heat, archard) / min(heat, archard):.2f}."
+        ),
+    ]
+    return [
+        "## Spin-up loads and energy",
+        "",
+        "The baseline landing (75.6 m/s, 2 m/s) of one main-gear tire under the default "
+        f"switches and under the closest combination ({_switches(best)}): the spin-up drag "
+        "F_x = μ F_R at its peak (over the accepted steps) and the vertical load then, the "
+        "friction energy ∫ F_x v_r dt (the heat of the skid) and the wheel's kinetic energy "
+        "½ I (ω(T)² − ω(0)²), whose sum is the drag's work on the aircraft.",
+        "",
+        *lines,
+        "",
+        " ".join(text),
+        "",
+    ]
 
 
 def _check_switches(cases, default, best):
