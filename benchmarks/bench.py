@@ -40,6 +40,9 @@ import oracle  # noqa: E402
 NO_ABORT = np.zeros(1, dtype=np.int64)  # the kernels' abort flag, never set here
 SWEEP_POINTS = int(os.environ.get("SPINUP_BENCH_POINTS", "100000"))
 SPINUP = [str(ROOT / ".venv/bin/spinup")]
+# A git revision whose batched kernel is timed beside this tree's (e.g. the
+# commit before a kernel change): `SPINUP_BENCH_AGAINST=HEAD~1 make bench`.
+AGAINST = os.environ.get("SPINUP_BENCH_AGAINST")
 
 
 def best_of(repeats, fn):
@@ -101,6 +104,23 @@ def kernel_in_child(text, **env_changes):
         text=True,
     )
     return float(done.stdout.split()[-1])
+
+
+def against(revision, text, rounds=3):
+    """Per-landing seconds of the batched kernel of this tree and of ``revision``'s
+    (its src/ from git), in alternating child processes: ``(this, that)``."""
+    with tempfile.TemporaryDirectory() as tmp:
+        archive = subprocess.run(
+            ["git", "archive", revision, "src"], cwd=ROOT, check=True, capture_output=True
+        ).stdout
+        subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
+        theirs = {"PYTHONPATH": str(Path(tmp) / "src")}  # before the editable install
+        kernel_in_child(text, **theirs)  # compiles and builds theirs, once
+        ours_times, their_times = [], []
+        for _ in range(rounds):
+            ours_times.append(kernel_in_child(text))
+            their_times.append(kernel_in_child(text, **theirs))
+    return min(ours_times), min(their_times)
 
 
 def kernel_in_process(text):
@@ -346,6 +366,12 @@ def main():
     fixed_mass, mass_axis, fixed_steps, axis_steps = parameter_costs()
     rows.append(("(f) batched kernel, width 64, static wheels, one mass", fixed_mass))
     rows.append(("(f) the same, aircraft.mass a parameter axis, every lane its own", mass_axis))
+    compared = against(AGAINST, paper_text) if AGAINST else None
+    if compared:
+        rows.append(
+            ("(g) batched kernel, width 64, this tree (child processes, in turns)", compared[0])
+        )
+        rows.append((f"(g) the same, the tree of {AGAINST}", compared[1]))
     if aot.status() == "built":
         jitted = kernel_in_child(paper_text, SPINUP_AOT="0")
         rows.append(("(c) batched kernel, width 64, from numba's cache (SPINUP_AOT=0)", jitted))
@@ -409,6 +435,14 @@ def main():
         f"{PARAMETER_POINTS} landings) over one mass for the grid: "
         f"{mass_axis / fixed_mass:.3f}x per landing ({axis_steps:.0f} and {fixed_steps:.0f} "
         "steps a landing; best of 5 alternating passes)",
+        *(
+            [
+                f"- this tree's batched kernel over {AGAINST}'s: {compared[0] / compared[1]:.3f}x "
+                "per landing (best of 3 alternating child processes each)"
+            ]
+            if compared
+            else []
+        ),
         f"- the bare kernel in 2 processes at once over 1 process: "
         f"{alone / together:.2f}x (what the 2 cores give the bare kernel)",
         f"- `spinup sweep`, 2 workers over 1 worker, end to end: {sweeps[1] / sweeps[2]:.2f}x "
