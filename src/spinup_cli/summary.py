@@ -16,7 +16,19 @@ import math
 
 import numpy as np
 
-RESULTS = ("wear", "wear_volume", "spinup_time", "peak_load", "peak_friction")
+RESULTS = (
+    "wear",
+    "wear_volume",
+    "rubber_mass",
+    "energy_wear_volume",
+    "energy_rubber_mass",
+    "spinup_time",
+    "peak_load",
+    "peak_friction",
+    "peak_drag",
+    "friction_energy",
+    "wheel_energy",
+)
 PERCENTILES = (5, 50, 95, 99)
 CONFIDENCE = 0.95
 

@@ -7,7 +7,7 @@ folder named by a hash of every source file the kernels are built from; any
 edit lands in a fresh folder. This must run before any function is decorated.
 """
 
-from .target import interleave_loops, prefer_512_bit_vectors, vector_interleave
+from .target import interleave_loops, llvm_options, prefer_512_bit_vectors
 
 prefer_512_bit_vectors()
 interleave_loops()
@@ -20,7 +20,7 @@ from numba.extending import intrinsic, overload, register_jitable  # noqa: E402
 from ..physics import elementary  # noqa: E402
 from .sources import cache_root, kernel_sources_hash  # noqa: E402
 
-_SALT = f"{numba.__version__} interleave={vector_interleave()}"
+_SALT = f"{numba.__version__} {' '.join(llvm_options())}"
 CACHE_DIR = cache_root() / f"numba-{kernel_sources_hash(salt=_SALT)}"
 numba.config.CACHE_DIR = str(CACHE_DIR)
 

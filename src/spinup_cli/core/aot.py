@@ -28,7 +28,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .sources import cache_root, kernel_sources_hash
-from .target import host_target, vector_interleave
+from .target import host_target, llvm_options
 
 MODULE = "spinup_batch"  # the extension's name: its init function is PyInit_<MODULE>
 FAILED = "build-failed.txt"
@@ -56,7 +56,7 @@ def build_key():
         stat = os.stat(origin)
         salt += [origin, str(stat.st_mtime_ns), str(stat.st_size)]
     salt += [*host_target(), importlib.machinery.EXTENSION_SUFFIXES[0]]
-    salt.append(f"interleave={vector_interleave()}")
+    salt.extend(llvm_options())
     return hashlib.sha256(kernel_sources_hash(salt="\n".join(salt)).encode()).hexdigest()[:16]
 
 

@@ -63,18 +63,38 @@ def vector_interleave():
     return count if count >= 1 else DEFAULT_INTERLEAVE
 
 
-def interleave_loops():
-    """Set LLVM's interleave count (:func:`vector_interleave`) before numba compiles.
+# Runtime alias checks LLVM's vectoriser may emit for one loop (its default is
+# 128). A loop over lanes reads the state's rows and every per-landing
+# parameter array (core.lanes) and writes each derivative's row: it needs a
+# check per pair, and past the limit the loop stays scalar. With fourteen
+# per-landing parameters and the friction energy's sixth row the stage loops
+# went scalar and the batched kernel took 2.3x longer a landing.
+MEMORY_CHECKS = 1024
 
-    A process-wide LLVM option, as the vector width is: other numba code in
-    the process gets it too. numba's cache does not see it, so the caches
-    (and the prebuilt module) are named by it (:mod:`._jit`, :mod:`.aot`).
+
+def llvm_options():
+    """The LLVM command-line options the kernels are compiled with."""
+    return (
+        f"--force-vector-interleave={vector_interleave()}",
+        f"--vectorize-memory-check-threshold={MEMORY_CHECKS}",
+    )
+
+
+def interleave_loops():
+    """Set LLVM's options (:func:`llvm_options`: the interleave count of
+    :func:`vector_interleave`, the alias checks allowed) before numba compiles.
+
+    Process-wide LLVM options, as the vector width is: other numba code in
+    the process gets them too. numba's cache does not see them, so the
+    caches (and the prebuilt module) are named by them (:mod:`._jit`,
+    :mod:`.aot`).
     """
     if _INTERLEAVING:
         return
     import llvmlite.binding as llvm
 
-    llvm.set_option("spinup", f"--force-vector-interleave={vector_interleave()}")
+    for option in llvm_options():
+        llvm.set_option("spinup", option)
     _INTERLEAVING.append(True)
 
 
