@@ -98,13 +98,17 @@ def _finite(value):
     return value if value is not None and np.isfinite(value) else 0.0
 
 
+FEW_VALUES = 4  # an axis of at most this many values is drawn as categories
+
+
 def _coordinates(values):
     """Positions of an axis's values on a heatmap, and tick labels where they
-    are no plain numbers (a switch's names, friction_limit's inf for "none")."""
+    are no plain numbers (a switch's names, friction_limit's inf for "none")
+    or so few that cells centred on them would span a misleading range."""
     array = values.to_numpy()
-    if array.dtype.kind in "fiu" and np.isfinite(array).all():
+    if array.dtype.kind in "fiu" and np.isfinite(array).all() and len(array) > FEW_VALUES:
         return array, None
-    return np.arange(len(array)), [str(v) for v in array]
+    return np.arange(len(array)), [f"{v:g}" if isinstance(v, float) else str(v) for v in array]
 
 
 def sweep_figure(frame, value, varying, fixed, units):
