@@ -221,15 +221,10 @@ def test_summarize_command_and_json(tmp_path, write_config):
         (("max = 285763.0 }", "max = 285763.0, mode = 1.0 }"), "unknown: mode"),
     ],
 )
-def test_bad_campaigns_exit_2_and_write_nothing(write_config, tmp_path, change, message):
+def test_bad_campaigns_exit_2_and_write_nothing(write_config, refused, change, message):
     text = campaign_text(30)
     assert change[0] in text, change
-    config = write_config(text.replace(change[0], change[1], 1))
-    out = tmp_path / "never.parquet"
-    result = invoke("sweep", config, "--output", out)
-    assert result.exit_code == 2, result.output
-    assert message in result.output
-    assert not list(tmp_path.glob("never.parquet*"))
+    assert message in refused("sweep", write_config(text.replace(change[0], change[1], 1)))
 
 
 def test_empirical_inputs_are_resampled_from_their_file(write_config, tmp_path):

@@ -128,16 +128,13 @@ def test_grid_order_columns_and_units(write_config, tmp_path):
     ],
 )
 def test_a_bad_parameter_axis_exits_2_naming_it_and_writes_nothing(
-    write_config, tmp_path, axis, message
+    write_config, refused, axis, message
 ):
-    out = tmp_path / "never.parquet"
     config = write_config(f"{SOLVER}[sweep]\nslip_ratio = 1.0\n{axis}\n")
-    result = invoke("sweep", config, "--output", out)
-    assert result.exit_code == 2, result.output
+    output = refused("sweep", config)
     name = axis.split("=")[0].strip().strip('"')
-    assert f'{config}:5: sweep."{name}": ' in result.output
-    assert message in result.output
-    assert not out.exists() and not list(tmp_path.glob("never.parquet*"))
+    assert f'{config}:5: sweep."{name}": ' in output
+    assert message in output
 
 
 def test_an_impossible_corner_of_the_grid_is_exit_2(write_config, tmp_path):

@@ -219,7 +219,7 @@ def test_summarize_and_plot_an_analysis(tmp_path, write_config):
         (('method = "sobol"', 'method = "fast"'), "must be one of sobol, morris"),
         (('"rim.mass" = {', '"rim.mas" = {'), "did you mean 'rim.mass'"),
         (("min = 50.0, max = 100.0", "min = 100.0, max = 100.0"), "must be below max"),
-        (("min = 50.0, max = 100.0", "min = -5.0, max = 100.0"), "rim.mass"),
+        (("min = 50.0, max = 100.0", "min = -5.0, max = 100.0"), "greater than or equal to 0"),
         (("min = 50.0, max = 100.0", "max = 100.0"), "give its range as { min = ..., max = ... }"),
         (("samples = 64", "samples = 1"), "must be a whole number >= 2"),
         (("samples = 64", "samples = 2.5"), "must be a whole number >= 2"),
@@ -238,32 +238,21 @@ def test_summarize_and_plot_an_analysis(tmp_path, write_config):
         ),  # fmt: skip
     ],
 )
-def test_bad_analyses_exit_2_and_write_nothing(write_config, tmp_path, change, message):
+def test_bad_analyses_exit_2_and_write_nothing(write_config, refused, change, message):
     text = analysis_text()
     assert change[0] in text, change
-    config = write_config(text.replace(change[0], change[1], 1))
-    out = tmp_path / "never.parquet"
-    result = invoke("sensitivity", config, "--output", out)
-    assert result.exit_code == 2, result.output
-    assert message in result.output
-    assert not list(tmp_path.glob("never.parquet*"))
+    assert message in refused("sensitivity", write_config(text.replace(change[0], change[1], 1)))
 
 
 def test_the_commands_refuse_each_others_configs_and_a_missing_salib(
-    write_config, tmp_path, monkeypatch
+    write_config, refused, monkeypatch
 ):
     analysis = write_config(analysis_text())
     grid = write_config("[sweep]\nslip_ratio = [0.0, 1.0]\n", "grid.toml")
-    out = tmp_path / "never.parquet"
-    refused = invoke("sweep", analysis, "--output", out)
-    assert refused.exit_code == 2 and "spinup sensitivity" in refused.output
-    refused = invoke("sensitivity", grid, "--output", out)
-    assert refused.exit_code == 2 and "[sensitivity] is missing" in refused.output
+    assert "spinup sensitivity" in refused("sweep", analysis)
+    assert "[sensitivity] is missing" in refused("sensitivity", grid)
     monkeypatch.setitem(sys.modules, "SALib", None)  # import SALib raises ImportError
-    missing = invoke("sensitivity", analysis, "--output", out)
-    assert missing.exit_code == 2
-    assert "needs SALib: pip install 'spinup-cli[sensitivity]'" in missing.output
-    assert not list(tmp_path.glob("never.parquet*"))
+    assert "needs SALib: pip install 'spinup-cli[sensitivity]'" in refused("sensitivity", analysis)
 
 
 def test_failed_landings_are_counted_and_left_out(write_config, tmp_path):

@@ -359,10 +359,9 @@ def _echo_sensitivity(design):
     for name, (low, high) in spec.inputs.items():
         click.echo(f"  {name} [{column_unit(name)}]: {low:g} to {high:g}")
     outputs = ", ".join(spec.outputs)
+    _echo_compare(spec.compare)
     if spec.compare:
         key, values = spec.compare
-        listed = ", ".join(_axis_value(v) for v in values)
-        click.echo(f"  compare {key} [{column_unit(key)}]: {listed}")
         outputs += (
             f" at each level, and wear at each level relative to {key} = {_axis_value(values[0])}"
         )
@@ -382,8 +381,15 @@ def _echo_campaign(campaign):
     )
     for name, value in spec.inputs.items():
         click.echo(f"  {name} [{column_unit(name)}]: {describe(value)}")
-    if spec.compare:
-        key, values = spec.compare
+    _echo_compare(spec.compare)
+
+
+def _echo_compare(compare):
+    """A campaign's or an analysis's compare key and its levels, if it has one."""
+    from .landing import column_unit
+
+    if compare:
+        key, values = compare
         listed = ", ".join(_axis_value(v) for v in values)
         click.echo(f"  compare {key} [{column_unit(key)}]: {listed}")
 

@@ -13,6 +13,7 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .sensitivity import design_words  # noqa: E402
 from .storage import label  # noqa: E402
 
 MAX_FACETS = 12  # panels over a third axis before --where is asked for
@@ -65,9 +66,7 @@ def sensitivity_figure(indices):
     for ax in axes.flat[len(results) :]:
         ax.set_visible(False)
     axes.flat[0].legend(fontsize=8, frameon=False, loc="lower right")
-    kind = "Sobol' indices" if indices["method"] == "sobol" else "Morris elementary effects"
-    unit = "groups" if indices["method"] == "sobol" else "trajectories"
-    fig.suptitle(f"{kind}, {indices['samples']} {unit} of {indices['group']} landings")
+    fig.suptitle(design_words(indices))
     fig.tight_layout()
     return fig
 

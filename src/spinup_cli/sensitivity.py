@@ -38,6 +38,9 @@ INDICES = {
     "morris": ("mu_star", "mu_star_conf", "sigma", "mu"),
 }
 RANKED_BY = {"sobol": "ST", "morris": "mu_star"}
+#: What each method computes, and what its rows come in, in words.
+METHOD_NAMES = {"sobol": "Sobol' indices", "morris": "Morris elementary effects"}
+GROUP_NAMES = {"sobol": "groups", "morris": "trajectories"}
 
 
 class MissingSALib(ImportError):
@@ -52,12 +55,12 @@ def require_salib():
         raise MissingSALib(f"spinup sensitivity needs SALib: {INSTALL}") from None
 
 
-def salib_problem(spec):
-    """The analysis's inputs as SALib's problem dict."""
+def salib_problem(inputs):
+    """Inputs (name -> (min, max)) as SALib's problem dict."""
     return {
-        "num_vars": len(spec.inputs),
-        "names": list(spec.inputs),
-        "bounds": [list(bounds) for bounds in spec.inputs.values()],
+        "num_vars": len(inputs),
+        "names": list(inputs),
+        "bounds": [list(bounds) for bounds in inputs.values()],
     }
 
 
@@ -70,11 +73,7 @@ def sample_matrix(spec):
 def _sample(method, inputs, samples, seed, levels):
     # Once per process: every chunk a worker solves indexes the same matrix.
     require_salib()
-    problem = {
-        "num_vars": len(inputs),
-        "names": [name for name, _ in inputs],
-        "bounds": [list(bounds) for _, bounds in inputs],
-    }
+    problem = salib_problem(dict(inputs))
     with warnings.catch_warnings():
         # Sobol's balance warning for a sample that is not a power of 2:
         # spinup check says it in words (sample_warnings).
@@ -129,17 +128,14 @@ class Design(Campaign):
         return Campaign(spec, self.landing)
 
 
-def level_label(key, value):
-    shown = f"{value:g}" if isinstance(value, (int, float)) else str(value)
-    return f"{key} = {shown}"
-
-
 def _targets(spec):
     """What is analysed: (label, output, level index, level index divided by or None)."""
+    from .storage import label
+
     if not spec.compare:
         return [(output, output, 0, None) for output in spec.outputs]
     key, levels = spec.compare
-    named = [level_label(key, v) for v in levels]
+    named = [label(key, {}, v) for v in levels]
     targets = [
         (f"{output} at {named[k]}", output, k, None)
         for output in spec.outputs
@@ -167,11 +163,11 @@ def analyze(frame, spec):
     rows = spec.landings * levels
     if len(frame) != rows:
         raise ValueError(f"an analysis of {rows} rows was given {len(frame)}")
-    problem = salib_problem(spec)
+    problem = salib_problem(spec.inputs)
     ok = (frame["status"].to_numpy() == "ok").reshape(spec.landings, levels).all(axis=1)
     first = frame.iloc[::levels]  # a landing's inputs, at its first level
     inputs = np.column_stack([first[name].to_numpy(np.float64) for name in spec.inputs])
-    unit = "groups" if spec.method == "sobol" else "trajectories"
+    unit = GROUP_NAMES[spec.method]
     results = []
     for label, output, level, divisor in _targets(spec):
         values = frame[output].to_numpy(np.float64).reshape(spec.landings, levels)
@@ -218,7 +214,7 @@ def analyze(frame, spec):
                 name: {index: float(found[index][j]) for index in names}
                 for j, name in enumerate(spec.inputs)
             }
-            if not np.isfinite(y[keep]).all() or np.ptp(y[keep]) == 0:
+            if np.ptp(y[keep]) == 0:  # finite: groups with a NaN were left out
                 entry["warnings"].append(f"{label}: the output does not vary; no indices")
         ranked = RANKED_BY[spec.method]
         order = sorted(indices, key=lambda n: -_or_low(indices[n][ranked]))
@@ -260,18 +256,25 @@ def indices_metadata(spec):
 
         from .summary import strict_json
 
-        columns = ["status", *spec.inputs, *dict.fromkeys((*spec.outputs, "wear"))]
-        frame = pd.read_parquet(path, columns=list(dict.fromkeys(columns)))
+        columns = dict.fromkeys(["status", *spec.inputs, *spec.outputs, "wear"])
+        frame = pd.read_parquet(path, columns=list(columns))
         return {"sensitivity": json.dumps(strict_json(analyze(frame, spec)), allow_nan=False)}
 
     return annotate
+
+
+def design_words(indices, groups=None):
+    """E.g. "Sobol' indices, 2048 of 2048 groups of 18 landings" (``groups``
+    those analysed; without it, the design alone)."""
+    method = indices["method"]
+    counted = indices["samples"] if groups is None else f"{groups} of {indices['samples']}"
+    return f"{METHOD_NAMES[method]}, {counted} {GROUP_NAMES[method]} of {indices['group']} landings"
 
 
 def as_markdown(indices):
     """The indices as Markdown tables, one per output, inputs ranked."""
     units = {name: given["unit"] for name, given in indices["inputs"].items()}
     method = indices["method"]
-    unit = "groups" if method == "sobol" else "trajectories"
     header = (
         "| input | S1 | ±95 % | ST | ±95 % |"
         if method == "sobol"
@@ -279,12 +282,10 @@ def as_markdown(indices):
     )
     out = []
     for entry in indices["results"]:
-        kind = "Sobol' indices" if method == "sobol" else "Morris elementary effects"
         out += [
             f"### {entry['label']}",
             "",
-            f"{kind}, {entry['groups']} of {indices['samples']} {unit} of {indices['group']} "
-            "landings.",
+            f"{design_words(indices, entry['groups'])}.",
             "",
             header,
             "|---|---|---|---|---|",
