@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
 
 B747 = dict(
     m=295743.0,
@@ -26,6 +27,7 @@ B747 = dict(
     muc=0.5,
     mus=0.9,
     vs=12.5,
+    mu=6000.0,  # unsprung mass of vertical_load = "tire"
 )
 
 
@@ -40,16 +42,28 @@ def static_radius(p=B747):
 def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
     """The landing as scipy takes it: ``(rhs, contact, y0)``, from docs/model.md.
 
-    energy: also integrate the friction power F_x v_r and the drag's power
-    F_x v (two more states; without them, the model the benchmarks time).
+    State ``[z, ż, ω, z̃, V_N]``, then for vertical_load = "tire" the unsprung
+    mass's ``[z_u, ż_u]`` (the two-mass drop model of Milwitzky & Cook, NACA
+    Report 1154: the strut between aircraft and unsprung mass, the tires'
+    springs under it), then with energy the friction power F_x v_r and the
+    drag's power F_x v (without them, the model the benchmarks time).
     """
     I = inertia(p)
     r_static = static_radius(p)
+    two_mass = vertical_load == "tire"
+
+    def strut(y):
+        z, zd = y[0], y[1]
+        if two_mass:
+            z, zd = z - y[5], zd - y[6]
+        return p["c"] * zd + p["k"] * z
 
     def contact(y):
-        z, zd, w, zt = y[:4]
-        if vertical_load == "gear":
-            F = max((p["c"] * zd + p["k"] * z) / p["n"], 0.0)
+        w, zt = y[2], y[3]
+        if two_mass:
+            F = p["kt"] * max(y[5], 0.0)
+        elif vertical_load == "gear":
+            F = max(strut(y) / p["n"], 0.0)
         else:
             F = p["m"] * p["g"] / p["n"]
         re = p["R"] - F / p["kt"] / 3
@@ -61,19 +75,16 @@ def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
 
     def rhs(t, y):
         F, re, lam, dzt, mu = contact(y)
-        z, zd = y[0], y[1]
-        rates = [
-            zd,
-            p["g"] - (p["c"] * zd + p["k"] * z) / p["m"],
-            mu * F * re / I,
-            dzt,
-            F * abs(lam),
-        ]
+        Fs = strut(y)
+        rates = [y[1], p["g"] - Fs / p["m"], mu * F * re / I, dzt, F * abs(lam)]
+        if two_mass:
+            rates += [y[6], p["g"] + (Fs - p["n"] * F) / p["mu"]]
         if energy:
             rates += [mu * F * lam * v, mu * F * v]  # F_x v_r, and the drag's power F_x v
         return rates
 
     y0 = [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
+    y0 += [0.0, sink] if two_mass else []
     return rhs, contact, y0 + [0.0, 0.0] if energy else y0
 
 
@@ -89,8 +100,9 @@ def landing(
     duration=2.0,
 ):
     """Wear, spin-up time, peaks, friction energy, the wheel's energy and the
-    drag's work of one landing, by DOP853. Peaks over a fine grid of the dense
-    output and the solver's own steps."""
+    drag's work of one landing, by DOP853. Peaks: the largest value over a
+    fine grid of the dense output and the solver's own steps, refined
+    between its neighbours."""
     rhs, contact, y0 = model(s0, v, sink, vertical_load, limit, p, energy=True)
 
     def spun_up(t, y):
@@ -113,18 +125,33 @@ def landing(
     else:
         t_spin = sol.t_events[0][0] if len(sol.t_events[0]) else float("nan")
     times = np.union1d(sol.t, np.linspace(0, duration, 20001))
-    states = sol.sol(times).T
-    obs = [contact(y) for y in states]
-    drag = np.array([abs(o[4]) * o[0] for o in obs])
+
+    def quantities(t):
+        F, _, _, _, mu = contact(sol.sol(t))
+        return F, abs(mu), abs(mu) * F
+
+    def peak(which):
+        """The largest value on the grid, refined between its neighbours (a bounded
+        scalar search on DOP853's 7th-order dense output): ``(t, value)``."""
+        values = np.array([quantities(t)[which] for t in times])
+        i = int(values.argmax())
+        lo, hi = times[max(i - 1, 0)], times[min(i + 1, len(times) - 1)]
+        found = minimize_scalar(
+            lambda t: -quantities(t)[which], bounds=(lo, hi), method="bounded",
+            options={"xatol": 1e-13},
+        )  # fmt: skip
+        return (found.x, -found.fun) if -found.fun > values[i] else (times[i], values[i])
+
+    drag_time, drag = peak(2)
     w0, w1 = y0[2], sol.y[2, -1]
     return dict(
         wear=sol.y[4, -1],
         spinup_time=t_spin,
-        peak_load=max(o[0] for o in obs),
-        peak_friction=max(abs(o[4]) for o in obs),
-        peak_drag=drag.max(),
-        peak_drag_time=times[drag.argmax()],
-        friction_energy=sol.y[5, -1],
+        peak_load=peak(0)[1],
+        peak_friction=peak(1)[1],
+        peak_drag=drag,
+        peak_drag_time=drag_time,
+        friction_energy=sol.y[-2, -1],
         wheel_energy=0.5 * inertia(p) * (w1**2 - w0**2),
-        drag_work=sol.y[6, -1],
+        drag_work=sol.y[-1, -1],
     )

@@ -62,6 +62,8 @@ class Aircraft(_Table):
     main_gear_wheels: int = Field(16, ge=1)
     gear_stiffness: float = Field(5.0e6, gt=0)  # N/m, all struts together
     gear_damping: float = Field(5.473e6, ge=0)  # N s/m
+    # kg, all legs: axles, wheels, tires, brakes (vertical_load = "tire"; docs/model.md)
+    unsprung_mass: float = Field(6000.0, gt=0)
     gravity: float = Field(9.81, gt=0)  # m/s^2
 
 
@@ -91,7 +93,7 @@ class Friction(_Table):
 
 
 class Model(_Table):
-    vertical_load: Literal["gear", "static"] = "gear"
+    vertical_load: Literal["gear", "static", "tire"] = "gear"
     rolling_radius: Literal["dynamic", "static"] = "dynamic"
     friction_limit: float | Literal["none"] = 1.0
     wear_slip: Literal["abs", "signed", "positive"] = "abs"
@@ -501,6 +503,7 @@ PARAMETERS = {
     "aircraft.main_gear_wheels": ("-", "main-gear wheels n"),
     "aircraft.gear_stiffness": ("N/m", "stiffness k of all main-gear struts together"),
     "aircraft.gear_damping": ("N s/m", "damping c of all main-gear struts together"),
+    "aircraft.unsprung_mass": ("kg", "unsprung mass m_u of all main-gear legs (two-mass gear)"),
     "aircraft.gravity": ("m/s^2", "gravitational acceleration g"),
     "tire.radius": ("m", "unloaded tire radius R"),
     "tire.mass": ("kg", "tire mass"),

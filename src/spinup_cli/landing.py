@@ -92,6 +92,7 @@ HISTORY_UNITS = {
     "strut_velocity": "m/s",
     "bristle_deflection": "m",
     "friction_power": "W",
+    "tire_deflection": "m",
 }
 assert tuple(HISTORY_UNITS) == HISTORY_COLUMNS
 
@@ -415,7 +416,7 @@ def run_landing(
         integrate_landing, abort, *arguments, history, abort.array
     )
     abort.raise_if_set()
-    peak_load, peak_mu, spin, peak_drag, drag_time = stats
+    peak_load, peak_mu, peak_drag, spin, drag_time = stats
     landing = {name: np.array([getattr(point, name)]) for name in AXES}
     columns = _columns(
         dataclasses.replace(problem, parameters=()),

@@ -13,6 +13,7 @@ from .config import PARAMETERS, axis_extremes
 from .core.types import (
     LOAD_GEAR,
     LOAD_STATIC,
+    LOAD_TIRE,
     METHOD_ADAPTIVE,
     METHOD_FIXED,
     RADIUS_DYNAMIC,
@@ -167,6 +168,7 @@ MODEL_PARAMETERS = {
     "wheels": "aircraft.main_gear_wheels",
     "gear_stiffness": "aircraft.gear_stiffness",
     "gear_damping": "aircraft.gear_damping",
+    "unsprung_mass": "aircraft.unsprung_mass",
     "gravity": "aircraft.gravity",
     "tire_radius": "tire.radius",
     "tire_stiffness": "tire.vertical_stiffness",
@@ -177,6 +179,9 @@ MODEL_PARAMETERS = {
     "mu_static": "friction.mu_static",
     "stribeck_velocity": "friction.stribeck_velocity",
 }
+
+
+LOAD_MODES = {"gear": LOAD_GEAR, "static": LOAD_STATIC, "tire": LOAD_TIRE}
 
 
 def model_from_values(values):
@@ -194,7 +199,7 @@ def model_from_values(values):
         friction_limit=math.inf if isinstance(limit, str) else _number(limit),
         static_load=_number(load),
         static_radius=_number(radius),
-        load_mode=LOAD_GEAR if values["model.vertical_load"] == "gear" else LOAD_STATIC,
+        load_mode=LOAD_MODES[values["model.vertical_load"]],
         radius_mode=(
             RADIUS_DYNAMIC if values["model.rolling_radius"] == "dynamic" else RADIUS_STATIC
         ),

@@ -33,6 +33,49 @@ def gear_closed_form(t, sink):
     return zs + a * np.exp(r1 * t) + b * np.exp(r2 * t)
 
 
+MU, N, KT = 6000.0, 16, 1.7e6  # unsprung mass, wheels, tire stiffness: the config's defaults
+
+
+def two_mass_closed_form(t, sink):
+    """``(z - z_u, k_t z_u)`` of the two-mass gear while the tires touch the runway.
+
+    m z'' = m g - F_s and m_u z_u'' = m_u g + F_s - n k_t z_u with F_s = k (z - z_u)
+    + c (z' - z_u'), both masses at the sink rate at z = z_u = 0: a linear system
+    x' = A x + b, whose solution is x_eq + V exp(Λ t) V^-1 (x(0) - x_eq).
+    """
+    A = np.array(
+        [
+            [0, 1, 0, 0],
+            [-K / M, -C / M, K / M, C / M],
+            [0, 0, 0, 1],
+            [K / MU, C / MU, -(K + N * KT) / MU, -C / MU],
+        ]
+    )
+    b = np.array([0, G, 0, G])
+    x_eq = -np.linalg.solve(A, b)
+    lam, V = np.linalg.eig(A)
+    weights = np.linalg.solve(V, np.array([0, sink, 0, sink]) - x_eq)
+    x = x_eq[:, None] + (V @ (weights[:, None] * np.exp(np.outer(lam, t)))).real
+    return x[0] - x[2], KT * x[2]
+
+
+def test_the_two_mass_gear_is_its_linear_closed_form():
+    """vertical_load = "tire": the strut and the tire's load follow the linear system
+    as long as the tire stays on the runway (the wheel plays no part in it)."""
+    config = parse_config(
+        '[model]\nvertical_load = "tire"\n'
+        "[solver]\nduration = 0.5\nrtol = 1e-10\natol = 1e-10\nmax_step = 1e-3\n"
+    )
+    history = run_landing(config, slip_ratio=0.0, sink_rate=2.0, history=True).history
+    t = history["time"].to_numpy()
+    strut, load = two_mass_closed_form(t, 2.0)
+    assert (history["vertical_load"].iloc[1:] > 0).all()  # in contact: the system is linear
+    assert history["vertical_load"].iloc[0] == 0  # the tire starts unloaded
+    assert np.max(np.abs(history["strut_compression"] - strut)) < 1e-9
+    assert np.max(np.abs(history["vertical_load"] - load)) < 1e-9 * load.max()
+    assert np.max(np.abs(history["tire_deflection"] - load / KT)) < 1e-9
+
+
 def compression_error(solver_toml, sink=2.0):
     config = parse_config(STILL_WHEEL + "[solver]\nduration = 0.5\n" + solver_toml)
     result = run_landing(config, slip_ratio=0.0, sink_rate=sink, history=True)

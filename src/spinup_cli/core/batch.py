@@ -17,6 +17,9 @@ from ._jit import inline, jit
 from .dopri import (
     ACCEPT,
     FAIL,
+    LAST_DRAG,
+    LAST_FRICTION,
+    LAST_LOAD,
     OBS_LOAD,
     OBS_MU,
     OBS_SLIP,
@@ -37,14 +40,16 @@ from .dopri import (
     control,
     error_norms,
     out_of_steps,
-    raised_peaks,
+    peak_step,
+    peak_values,
     reaches_max_step,
+    record_peaks,
     record_spinup,
     spinup_crossed,
     tally,
 )
 from .lanes import lane_storage, store_lane
-from .rhs import STATE_SIZE
+from .rhs import FRICTION_ENERGY, OMEGA, STATE_SIZE, WEAR, state_rows
 from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
 
@@ -67,17 +72,19 @@ def take_plain_steps(
     lane_max_steps,
     stats,
     counts,
+    rows,
 ):
     """Take, in one vectorised pass, every lane's step that needs no decision.
 
-    A plain step is accepted and is not the last, crosses no spin-up, leaves
+    A plain step is accepted and is not the last, crosses no spin-up, may
+    hold no peak (:func:`~.dopri.peak_step`), leaves
     the step size at max_step (fixed step: at h, within the tolerances) and
     leaves steps in the lane's budget: what
     :func:`~.dopri.control` and :func:`~.dopri.accept` would do, computed by
     the same expressions, as selects. At the paper's settings nearly every
     step is plain; ``plain[lane]`` tells the scalar pass to skip the lane.
     Returns how many busy lanes are not plain: when none, there is no
-    scalar pass.
+    scalar pass. rows: how many rows of the state the model integrates.
     """
     lanes = Y.shape[1]
     others = 0
@@ -85,6 +92,7 @@ def take_plain_steps(
         fixed = lane_fixed[lane]
         grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
         crossing = spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane])
+        peaked = peak_step(obs, lane, stats)
         spent = counts[STEPS, lane] + 1  # with this step
         budget = ~out_of_steps(spent, counts[REJECTED, lane], lane_max_steps[lane])
         plain[lane] = (
@@ -92,31 +100,25 @@ def take_plain_steps(
             & (~last[lane])
             & math.isfinite(check[lane])
             & (~crossing)
+            & (~peaked)
             & ((fixed & (err[lane] <= 1.0)) | ((~fixed) & grows))
             & budget
         )
         others += (point[lane] >= 0) & (~plain[lane])
-    for i in range(STATE_SIZE):
+    for i in range(rows):
         for lane in range(lanes):
             take = plain[lane]
             Y[i, lane] = Y_new[i, lane] if take else Y[i, lane]
             K[0, i, lane] = K[SOLUTION, i, lane] if take else K[0, i, lane]
     for lane in range(lanes):
+        # A plain step holds no peak (peak_step): only its end becomes the last node.
         take = plain[lane]
-        load, friction, drag, raised = raised_peaks(
-            stats[PEAK_LOAD, lane],
-            stats[PEAK_FRICTION, lane],
-            stats[PEAK_DRAG, lane],
-            obs[OBS_LOAD, lane],
-            obs[OBS_MU, lane],
-        )
-        t_end = t[lane] + h[lane]
-        stats[PEAK_LOAD, lane] = load if take else stats[PEAK_LOAD, lane]
-        stats[PEAK_FRICTION, lane] = friction if take else stats[PEAK_FRICTION, lane]
-        stats[PEAK_DRAG, lane] = drag if take else stats[PEAK_DRAG, lane]
-        stats[PEAK_DRAG_TIME, lane] = t_end if take & raised else stats[PEAK_DRAG_TIME, lane]
+        load, friction, drag = peak_values(obs[OBS_LOAD, lane], obs[OBS_MU, lane])
+        stats[LAST_LOAD, lane] = load if take else stats[LAST_LOAD, lane]
+        stats[LAST_FRICTION, lane] = friction if take else stats[LAST_FRICTION, lane]
+        stats[LAST_DRAG, lane] = drag if take else stats[LAST_DRAG, lane]
         counts[STEPS, lane] += 1 if take else 0
-        t[lane] = t_end if take else t[lane]
+        t[lane] = t[lane] + h[lane] if take else t[lane]
         grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
         h[lane] = grown if take else h[lane]
     return others
@@ -168,6 +170,7 @@ def integrate_points(
     point = np.full(lanes, -1, dtype=np.int64)
     # The model each lane runs: p itself, unless p varies by landing.
     P = lane_storage(p, lanes)
+    rows = state_rows(p)  # of the state, which the plain steps copy
 
     queued = 0
     active = 0
@@ -214,7 +217,7 @@ def integrate_points(
             last[lane] = ends
             h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
         attempt_lanes(Y, Y_new, K, h, lane_speed, P, S, obs)
-        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check)
+        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check, P)
         if not take_plain_steps(
             Y,
             Y_new,
@@ -233,6 +236,7 @@ def integrate_points(
             lane_max_steps,
             stats,
             counts,
+            rows,
         ):
             continue
         # The rest, lane by lane: rejections, failures, spin-up, last steps.
@@ -251,8 +255,12 @@ def integrate_points(
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
                         record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S)
+                    if peak_step(obs, lane, stats):
+                        record_peaks(
+                            Y, K, obs, lane, t[lane], h[lane], lane_speed[lane], P, stats, S
+                        )
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
-                    accept(Y, Y_new, K, obs, lane, stats, counts, t[lane])
+                    accept(Y, Y_new, K, obs, lane, stats, counts)
                     finished = not t[lane] < s.duration
                 h[lane] = h_next
                 if not finished and out_of_steps(
@@ -261,14 +269,14 @@ def integrate_points(
                     counts[STATUS, lane] = STATUS_MAX_STEPS
                     finished = True
             if finished:
-                real_out[k, 0] = Y[4, lane]
+                real_out[k, 0] = Y[WEAR, lane]
                 real_out[k, 1] = stats[SPINUP_TIME, lane]
                 real_out[k, 2] = stats[PEAK_LOAD, lane]
                 real_out[k, 3] = stats[PEAK_FRICTION, lane]
                 real_out[k, 4] = stats[PEAK_DRAG, lane]
                 real_out[k, 5] = stats[PEAK_DRAG_TIME, lane]
-                real_out[k, 6] = Y[5, lane]
-                real_out[k, 7] = Y[2, lane]
+                real_out[k, 6] = Y[FRICTION_ENERGY, lane]
+                real_out[k, 7] = Y[OMEGA, lane]
                 int_out[k, 0] = counts[STEPS, lane]
                 int_out[k, 1] = counts[REJECTED, lane]
                 int_out[k, 2] = counts[STATUS, lane]

@@ -19,7 +19,18 @@ import numpy as np
 
 from ._jit import inline, jit
 from .lanes import lane_model
-from .rhs import CONTROLLED, RHS_INPUTS, STATE_SIZE, contact, friction_power, rates
+from .rhs import (
+    FRICTION_ENERGY,
+    RHS_INPUTS,
+    STATE_SIZE,
+    UNSPRUNG,
+    UNSPRUNG_RATE,
+    WEAR,
+    contact,
+    friction_power,
+    rates,
+    state_rows,
+)
 from .types import (
     HISTORY_COLUMNS,
     METHOD_FIXED,
@@ -89,6 +100,14 @@ ERROR_EXPONENT = -1 / 5  # -1 / (order of the error estimator + 1)
 
 SPINUP_SLIP = 0.01  # spin-up is the first time |λ| <= 0.01 (docs/output.md)
 LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
+# A peak's golden-section search on the dense output: 0.618^48 = 1e-10 of a step.
+PEAK_ITERATIONS = 48
+GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
+# Whether a quantity still climbs at a step's end is read on the dense output
+# this fraction of the step before it: small enough that a peak it misses
+# lies within 1e-3 h of the node, where the peak exceeds the node's value by
+# O((1e-3 h)^2), large enough to stay clear of rounding.
+CLIMB_TEST = 1e-3
 
 
 # Outcomes of one attempted step.
@@ -98,8 +117,14 @@ ACCEPT, REJECT, FAIL = 0, 1, 2
 # (integers). Helpers take the whole array and the lane: a view per call costs
 # more than the arithmetic it carries; lanes along the last axis let loops over
 # lanes vectorise.
-PEAK_LOAD, PEAK_FRICTION, SPINUP_TIME, PEAK_DRAG, PEAK_DRAG_TIME = 0, 1, 2, 3, 4
-STATS = 5
+# The three peaks (F_R [N], |μ| [-], |F_x| [N]) are rows PEAK_LOAD + j, their
+# values at the lane's last node rows LAST_LOAD + j, j = 0, 1, 2 (PEAKED).
+PEAK_LOAD, PEAK_FRICTION, PEAK_DRAG = 0, 1, 2
+SPINUP_TIME, PEAK_DRAG_TIME = 3, 4
+LAST_LOAD, LAST_FRICTION, LAST_DRAG = 5, 6, 7
+PEAKED = 3
+REPORTED = 5  # rows 0-4 are results; the rest is bookkeeping
+STATS = 8
 STEPS, REJECTED, STATUS = 0, 1, 2
 # Observables of the last evaluation, a column per lane (see rhs.rates).
 OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
@@ -116,8 +141,15 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
     touchdown and at the end of a step (FSAL).
     """
     for lane in range(first, stop):
-        d0, d1, d2, d3, d4, d5, load, slip, mu = rates(
-            S[0, lane], S[1, lane], S[2, lane], S[3, lane], speeds[lane], lane_model(p, lane)
+        d0, d1, d2, d3, d4, d5, d6, d7, load, slip, mu = rates(
+            S[0, lane],
+            S[1, lane],
+            S[2, lane],
+            S[3, lane],
+            S[UNSPRUNG, lane],
+            S[UNSPRUNG_RATE, lane],
+            speeds[lane],
+            lane_model(p, lane),
         )
         out[0, lane] = d0
         out[1, lane] = d1
@@ -125,6 +157,8 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
         out[3, lane] = d3
         out[4, lane] = d4
         out[5, lane] = d5
+        out[6, lane] = d6
+        out[7, lane] = d7
         if observed:
             obs[OBS_LOAD, lane] = load
             obs[OBS_SLIP, lane] = slip
@@ -132,15 +166,14 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
 
 
 @inline
-def stage_lanes(Y, K, h, stage, components, out):
-    """``out = Y + h Σ_j a_sj K_j`` for every lane: where stage ``stage`` is evaluated.
+def stage_lanes(Y, K, h, stage, first, stop, out):
+    """``out = Y + h Σ_j a_sj K_j`` in rows ``first:stop``, every lane: where stage ``stage`` is evaluated.
 
-    Called with literal ``stage`` and ``components``: the sum over j unrolls,
-    stays in a register and skips the zero weights (b_2 = 0), and the loop
-    over lanes, innermost, vectorises. Stages 2-6 form the first
-    RHS_INPUTS components only: the wear V_N is no input of the right-hand side.
+    Called with a literal ``stage``: the sum over j unrolls, stays in a
+    register and skips the zero weights (b_2 = 0), and the loop over lanes,
+    innermost, vectorises.
     """
-    for i in range(components):
+    for i in range(first, stop):
         for lane in range(Y.shape[1]):
             acc = STAGES[stage, 0] * K[0, i, lane]
             for j in range(1, stage):
@@ -150,23 +183,32 @@ def stage_lanes(Y, K, h, stage, components, out):
 
 
 @inline
+def stage_inputs(Y, K, h, stage, rows, S):
+    """Stage ``stage``'s state in the rows the right-hand side reads (of ``rows``) into ``S``."""
+    stage_lanes(Y, K, h, stage, 0, RHS_INPUTS, S)
+    stage_lanes(Y, K, h, stage, UNSPRUNG, rows, S)
+
+
+@inline
 def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
     """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result.
 
     Written out so that each stage number is a constant where it is used.
+    Stages 2-6 form only the rows the right-hand side reads.
     """
     lanes = Y.shape[1]
-    stage_lanes(Y, K, h, 1, RHS_INPUTS, S)
+    rows = state_rows(p)
+    stage_inputs(Y, K, h, 1, rows, S)
     evaluate_lanes(S, speeds, p, K[1], False, obs, 0, lanes)
-    stage_lanes(Y, K, h, 2, RHS_INPUTS, S)
+    stage_inputs(Y, K, h, 2, rows, S)
     evaluate_lanes(S, speeds, p, K[2], False, obs, 0, lanes)
-    stage_lanes(Y, K, h, 3, RHS_INPUTS, S)
+    stage_inputs(Y, K, h, 3, rows, S)
     evaluate_lanes(S, speeds, p, K[3], False, obs, 0, lanes)
-    stage_lanes(Y, K, h, 4, RHS_INPUTS, S)
+    stage_inputs(Y, K, h, 4, rows, S)
     evaluate_lanes(S, speeds, p, K[4], False, obs, 0, lanes)
-    stage_lanes(Y, K, h, 5, RHS_INPUTS, S)
+    stage_inputs(Y, K, h, 5, rows, S)
     evaluate_lanes(S, speeds, p, K[5], False, obs, 0, lanes)
-    stage_lanes(Y, K, h, SOLUTION, STATE_SIZE, Y_new)
+    stage_lanes(Y, K, h, SOLUTION, 0, rows, Y_new)
     evaluate_lanes(Y_new, speeds, p, K[SOLUTION], True, obs, 0, lanes)
 
 
@@ -174,27 +216,30 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
 def initial_step(Y, K, lane, speeds, p, s, S, obs):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice).
 
-    Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch. Norms over the
-    CONTROLLED components, as the error estimate.
+    Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch. Norms over the rows
+    the error estimate weighs (:func:`error_norms`).
     """
+    rows = state_rows(p)
     d0 = 0.0
     d1 = 0.0
-    for i in range(CONTROLLED):
-        scale = s.atol + abs(Y[i, lane]) * s.rtol
-        d0 += (Y[i, lane] / scale) ** 2
-        d1 += (K[0, i, lane] / scale) ** 2
-    d0 = math.sqrt(d0 / CONTROLLED)
-    d1 = math.sqrt(d1 / CONTROLLED)
+    for i in range(rows):
+        if i != FRICTION_ENERGY:
+            scale = s.atol + abs(Y[i, lane]) * s.rtol
+            d0 += (Y[i, lane] / scale) ** 2
+            d1 += (K[0, i, lane] / scale) ** 2
+    d0 = math.sqrt(d0 / (rows - 1))
+    d1 = math.sqrt(d1 / (rows - 1))
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, s.duration)
     for i in range(STATE_SIZE):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
     evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1)
     d2 = 0.0
-    for i in range(CONTROLLED):
-        scale = s.atol + abs(Y[i, lane]) * s.rtol
-        d2 += ((K[1, i, lane] - K[0, i, lane]) / scale) ** 2
-    d2 = math.sqrt(d2 / CONTROLLED) / h0
+    for i in range(rows):
+        if i != FRICTION_ENERGY:
+            scale = s.atol + abs(Y[i, lane]) * s.rtol
+            d2 += ((K[1, i, lane] - K[0, i, lane]) / scale) ** 2
+    d2 = math.sqrt(d2 / (rows - 1)) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -203,27 +248,110 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
 
 
 @inline
-def raised_peaks(peak_load, peak_friction, peak_drag, load, mu):
-    """The peaks ``(F_R [N], |μ| [-], |F_x| [N])`` once a state with ``load`` [N]
-    and ``mu`` [-] is passed, and whether it raised the drag's (scalars)."""
-    drag = abs(mu) * load
-    return max(peak_load, load), max(peak_friction, abs(mu)), max(peak_drag, drag), drag > peak_drag
+def peak_values(load, mu):
+    """The quantities whose peaks a landing reports: ``(F_R [N], |μ| [-], |F_x| [N])``."""
+    return load, abs(mu), abs(mu) * load
 
 
 @inline
-def observe(obs, lane, stats, t):
-    """Fold the observables of the lane's last evaluation, at time ``t`` [s], into its peaks."""
-    load, friction, drag, raised = raised_peaks(
-        stats[PEAK_LOAD, lane],
-        stats[PEAK_FRICTION, lane],
-        stats[PEAK_DRAG, lane],
-        obs[OBS_LOAD, lane],
-        obs[OBS_MU, lane],
+def holds_peak(before, after, peak):
+    """Whether a step from ``before`` to ``after`` may hold the running ``peak`` (scalars).
+
+    Either it climbs to or past the peak (which may lie inside, or beyond, its
+    end) or it starts at the peak and falls (the peak may lie just inside).
+    Any other step ends at or below the peak (``before <= peak``) and leaves
+    it: a larger value inside it would have to climb past the peak and fall
+    back within the one step, so a peak level with an earlier one to within
+    a step's change may be missed by that little.
+    """
+    return ((after > before) & (after >= peak)) | ((before == peak) & (after < before))
+
+
+@inline
+def peak_step(obs, lane, stats):
+    """Whether the lane's step, its end observed in ``obs``, may hold any of its peaks."""
+    load, friction, drag = peak_values(obs[OBS_LOAD, lane], obs[OBS_MU, lane])
+    return (
+        holds_peak(stats[LAST_LOAD, lane], load, stats[PEAK_LOAD, lane])
+        | holds_peak(stats[LAST_FRICTION, lane], friction, stats[PEAK_FRICTION, lane])
+        | holds_peak(stats[LAST_DRAG, lane], drag, stats[PEAK_DRAG, lane])
     )
-    stats[PEAK_LOAD, lane] = load
-    stats[PEAK_FRICTION, lane] = friction
-    stats[PEAK_DRAG, lane] = drag
-    stats[PEAK_DRAG_TIME, lane] = t if raised else stats[PEAK_DRAG_TIME, lane]
+
+
+@inline
+def dense_peak_value(Y, K, lane, h, theta, speed, p, S, which):
+    """Peak quantity ``which`` (0 load, 1 friction, 2 drag) at ``t + θh`` on the dense output."""
+    dense_state(Y, K, lane, h, theta, S)
+    q = lane_model(p, lane)
+    patch = contact_in(S, lane, speed, q)
+    return peak_values(patch[1], patch[6])[which]
+
+
+@inline
+def locate_peak(Y, K, lane, h, speed, p, S, which):
+    """``(θ, value)`` of quantity ``which``'s largest value in the lane's step, θ in [0, 1].
+
+    Golden-section search on the dense output (a peak of a step is one
+    maximum: a smooth turn, or the kink where μ leaves its limit); the
+    ends are the nodes, whose values the caller holds.
+    """
+    lo, hi = 0.0, 1.0
+    x1 = hi - GOLDEN * (hi - lo)
+    x2 = lo + GOLDEN * (hi - lo)
+    f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which)
+    f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which)
+    for _ in range(PEAK_ITERATIONS):
+        if f1 < f2:
+            lo, x1, f1 = x1, x2, f2
+            x2 = lo + GOLDEN * (hi - lo)
+            f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which)
+        else:
+            hi, x2, f2 = x2, x1, f1
+            x1 = hi - GOLDEN * (hi - lo)
+            f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which)
+    return (x1, f1) if f1 >= f2 else (x2, f2)
+
+
+@inline
+def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S):
+    """Fold the lane's step into its peaks, located on the dense output (before :func:`accept`).
+
+    For each quantity whose peak the step may hold (:func:`holds_peak`): a
+    step that climbs and still climbs at its end leaves the peak at its end,
+    which the next step takes up; any other is searched (:func:`locate_peak`).
+    The peaks are then those of the continuous solution, wherever the steps
+    fall. ``t`` [s] is the step's start.
+    """
+    ends = peak_values(obs[OBS_LOAD, lane], obs[OBS_MU, lane])
+    for which in range(PEAKED):
+        before = stats[LAST_LOAD + which, lane]
+        after = ends[which]
+        peak = stats[PEAK_LOAD + which, lane]
+        if not holds_peak(before, after, peak):
+            continue
+        theta, value = 1.0, after
+        climbing = after > before and (
+            dense_peak_value(Y, K, lane, h, 1.0 - CLIMB_TEST, speed, p, S, which) <= after
+        )
+        if not climbing:
+            inside, found = locate_peak(Y, K, lane, h, speed, p, S, which)
+            if found > value:
+                theta, value = inside, found
+            if before > value:
+                theta, value = 0.0, before
+        if value > peak:
+            stats[PEAK_LOAD + which, lane] = value
+            if which == PEAK_DRAG - PEAK_LOAD:
+                stats[PEAK_DRAG_TIME, lane] = t + theta * h
+
+
+@inline
+def last_node(obs, lane, stats):
+    """Keep the quantities at the lane's newest node, which the next step starts from."""
+    load, friction, drag = peak_values(obs[OBS_LOAD, lane], obs[OBS_MU, lane])
+    stats[LAST_LOAD, lane] = load
+    stats[LAST_FRICTION, lane] = friction
+    stats[LAST_DRAG, lane] = drag
 
 
 @inline
@@ -233,12 +361,13 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
+    if state_rows(p) > UNSPRUNG:
+        Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
-    stats[PEAK_LOAD, lane] = -np.inf
-    stats[PEAK_FRICTION, lane] = -np.inf
-    stats[PEAK_DRAG, lane] = -np.inf
+    last_node(obs, lane, stats)
+    for which in range(PEAKED):
+        stats[PEAK_LOAD + which, lane] = stats[LAST_LOAD + which, lane]
     stats[PEAK_DRAG_TIME, lane] = 0.0
-    observe(obs, lane, stats, 0.0)
     stats[SPINUP_TIME, lane] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
     counts[STEPS, lane] = 0
     counts[REJECTED, lane] = 0
@@ -250,29 +379,40 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
 
 
 @inline
-def error_norms(Y, Y_new, K, h, atol, rtol, err, check):
+def error_rows(Y, Y_new, K, h, atol, rtol, err, check, rows):
     """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
 
     ``check[lane]`` sums the new state and its derivative: it is finite only if
-    all of them are (NaN and inf propagate). The error weighs the CONTROLLED
-    components. One loop over lanes, the components and stages unrolled
-    inside it, the zero weight of K_2 skipped.
+    all of them are (NaN and inf propagate). The error weighs the state's
+    ``rows`` rows but the friction energy E_f (rhs.py). One loop over lanes,
+    the rows (a literal) and stages unrolled inside it, the zero weight of
+    K_2 skipped.
     """
     for lane in range(Y.shape[1]):
         total = 0.0
         sum_sq = 0.0
-        for i in range(STATE_SIZE):
+        for i in range(rows):
             total += Y_new[i, lane] + K[SOLUTION, i, lane]
-        for i in range(CONTROLLED):
-            acc = ERROR[0] * K[0, i, lane]
-            for j in range(1, 7):
-                if ERROR[j] != 0.0:
-                    acc += ERROR[j] * K[j, i, lane]
-            scale = atol[lane] + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
-            e = h[lane] * acc / scale
-            sum_sq += e * e
+        for i in range(rows):
+            if i != FRICTION_ENERGY:
+                acc = ERROR[0] * K[0, i, lane]
+                for j in range(1, 7):
+                    if ERROR[j] != 0.0:
+                        acc += ERROR[j] * K[j, i, lane]
+                scale = atol[lane] + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
+                e = h[lane] * acc / scale
+                sum_sq += e * e
         check[lane] = total
-        err[lane] = math.sqrt(sum_sq / CONTROLLED)
+        err[lane] = math.sqrt(sum_sq / (rows - 1))
+
+
+@inline
+def error_norms(Y, Y_new, K, h, atol, rtol, err, check, p):
+    """:func:`error_rows` over the rows model ``p`` integrates, their count a literal."""
+    if state_rows(p) == STATE_SIZE:
+        error_rows(Y, Y_new, K, h, atol, rtol, err, check, STATE_SIZE)
+    else:
+        error_rows(Y, Y_new, K, h, atol, rtol, err, check, UNSPRUNG)
 
 
 @inline
@@ -349,6 +489,21 @@ def dense_state(Y, K, lane, h, theta, out):
 
 
 @inline
+def contact_in(S, lane, speed, p):
+    """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths)."""
+    return contact(
+        S[0, lane],
+        S[1, lane],
+        S[2, lane],
+        S[3, lane],
+        S[UNSPRUNG, lane],
+        S[UNSPRUNG_RATE, lane],
+        speed,
+        p,
+    )
+
+
+@inline
 def locate_spinup(Y, K, lane, h, speed, p, S):
     """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection).
 
@@ -359,7 +514,7 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
         mid = 0.5 * (lo + hi)
         dense_state(Y, K, lane, h, mid, S)
         q = lane_model(p, lane)
-        if abs(contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], speed, q)[4]) <= SPINUP_SLIP:
+        if abs(contact_in(S, lane, speed, q)[4]) <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid
@@ -383,8 +538,8 @@ def record_spinup(Y, K, lane, t, h, speed, p, stats, S):
 
 
 @inline
-def accept(Y, Y_new, K, obs, lane, stats, counts, t_end):
-    """Take the lane's step, which ends at ``t_end`` [s]: peaks from the FSAL stage, ``Y = Y_new``.
+def accept(Y, Y_new, K, obs, lane, stats, counts):
+    """Take the lane's step: ``Y = Y_new``, and its end the lane's last node.
 
     Straight-line on purpose, and the spin-up search kept out of it: numba
     counts references to every array an inlined helper takes, and only
@@ -392,7 +547,7 @@ def accept(Y, Y_new, K, obs, lane, stats, counts, t_end):
     bisection loop inside, they cost more than the whole step.
     """
     counts[STEPS, lane] += 1
-    observe(obs, lane, stats, t_end)
+    last_node(obs, lane, stats)
     for i in range(STATE_SIZE):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
@@ -405,9 +560,7 @@ def record_row(history, row, t, Y, speed, p):
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
-    strut, load, radius, vr, slip, dbristle, mu = contact(
-        Y[0, 0], Y[1, 0], Y[2, 0], Y[3, 0], speed, p
-    )
+    strut, load, radius, vr, slip, dbristle, mu = contact_in(Y, 0, speed, p)
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
@@ -415,11 +568,14 @@ def record_row(history, row, t, Y, speed, p):
     history[row, 4] = mu
     history[row, 5] = Y[2, 0]
     history[row, 6] = radius
-    history[row, 7] = Y[4, 0]
-    history[row, 8] = Y[0, 0]
-    history[row, 9] = Y[1, 0]
+    history[row, 7] = Y[WEAR, 0]
+    # The strut's own compression: of the aircraft against the unsprung mass
+    # (rows zero but under vertical_load = "tire").
+    history[row, 8] = Y[0, 0] - Y[UNSPRUNG, 0]
+    history[row, 9] = Y[1, 0] - Y[UNSPRUNG_RATE, 0]
     history[row, 10] = Y[3, 0]
     history[row, 11] = friction_power(mu * load, vr)
+    history[row, 12] = load * (1.0 / p.tire_stiffness)  # δ = F_R / k_t (eq. 5)
     return history
 
 
@@ -434,16 +590,17 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     (the results are then incomplete, and the caller discards them).
 
     Returns ``(stats, counts, history, state)``: stats = (peak_load [N],
-    peak_friction [-], spinup_time [s], peak_drag [N], peak_drag_time [s]),
+    peak_friction [-], peak_drag [N], spinup_time [s], peak_drag_time [s]),
     counts = (steps, rejected_steps, status), history with the columns of
     :data:`~.types.HISTORY_COLUMNS` (no rows unless record), state the final
-    ``(z, ż, ω, z̃, V_N, E_f)``. Peaks are over the accepted steps; the spin-up
-    time is located on the dense output, NaN if |λ| never falls to 0.01.
+    ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
+    the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
     """
-    Y = np.empty((STATE_SIZE, 1))
-    Y_new = np.empty((STATE_SIZE, 1))
-    S = np.empty((STATE_SIZE, 1))
-    K = np.empty((7, STATE_SIZE, 1))
+    # Zeros: rows a model does not integrate (state_rows) stay zero.
+    Y = np.zeros((STATE_SIZE, 1))
+    Y_new = np.zeros((STATE_SIZE, 1))
+    S = np.zeros((STATE_SIZE, 1))
+    K = np.zeros((7, STATE_SIZE, 1))
     obs = np.empty((3, 1))
     h = np.empty(1)
     speeds = np.full(1, speed)
@@ -470,7 +627,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         if last:
             h[0] = s.duration - t
         attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs)
-        error_norms(Y, Y_new, K, h, atol, rtol, err, check)
+        error_norms(Y, Y_new, K, h, atol, rtol, err, check, p)
         outcome, h_next, rejected, status = control(
             err[0], math.isfinite(check[0]), h[0], retried, s
         )
@@ -481,8 +638,10 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         if outcome == ACCEPT:
             if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
                 record_spinup(Y, K, 0, t, h[0], speed, p, stats, S)
+            if peak_step(obs, 0, stats):
+                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, S)
             t = s.duration if last else t + h[0]
-            accept(Y, Y_new, K, obs, 0, stats, counts, t)
+            accept(Y, Y_new, K, obs, 0, stats, counts)
             if record:
                 history = record_row(history, rows, t, Y, speed, p)
                 rows += 1
@@ -490,4 +649,4 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         if t < s.duration and out_of_steps(counts[STEPS, 0], counts[REJECTED, 0], s.max_steps):
             counts[STATUS, 0] = STATUS_MAX_STEPS
             break
-    return stats[:, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
+    return stats[:REPORTED, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()

@@ -1,24 +1,34 @@
 """The landing's right-hand side, assembled from the physics modules.
 
-State ``y = (z, ż, ω, z̃, V_N, E_f)``: strut compression [m], its rate [m/s],
-wheel speed [rad/s], LuGre bristle deflection [m], normalized wear [N s],
-friction energy ∫ F_x v_r dt [J].
+State ``y``, a row each: strut (aircraft) displacement z [m], its rate ż
+[m/s], wheel speed ω [rad/s], LuGre bristle deflection z̃ [m], normalized wear
+V_N [N s], friction energy E_f = ∫ F_x v_r dt [J], and, for vertical_load =
+"tire" only, the unsprung mass's displacement z_u [m] and rate ż_u [m/s].
+
+The two unsprung rows come last so that the other models integrate the rows
+they always had, in the same order, to the same bits: their loops stop at
+:func:`state_rows`.
 """
 
 from ..physics import energy, friction, gear, tire, wear, wheel
 from ._jit import inline
-from .types import LOAD_GEAR, RADIUS_DYNAMIC
+from .types import LOAD_GEAR, LOAD_TIRE, RADIUS_DYNAMIC
 
-STATE_SIZE = 6
-RHS_INPUTS = 4  # the wear V_N and the friction energy E_f are no inputs of the right-hand side
-# The components the step control weighs: all but E_f. The friction energy is
-# a quadrature of the state the step control already holds to its tolerances;
-# weighing it too would change every step, and so every other result.
-CONTROLLED = 5
+Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
+STATE_SIZE = 8
+# Rows 0-3 (and the unsprung rows) are what the right-hand side reads; the wear
+# V_N and the friction energy E_f are no inputs of it.
+RHS_INPUTS = 4
+# The step control weighs every row but E_f (dopri.error_rows). The friction
+# energy is a quadrature of the state the step control already holds to its
+# tolerances; weighing it too would change every step, and so every other
+# result.
 
 strut_force = inline(gear.strut_force)
 strut_acceleration = inline(gear.strut_acceleration)
+unsprung_acceleration = inline(gear.unsprung_acceleration)
 tire_load = inline(gear.tire_load)
+spring_load = inline(tire.spring_load)
 rolling_radius = inline(tire.rolling_radius)
 slip_velocity = inline(tire.slip_velocity)
 slip_ratio = inline(tire.slip_ratio)
@@ -31,17 +41,31 @@ friction_power = inline(energy.friction_power)
 
 
 @inline
-def contact(z, zdot, omega, bristle, speed, p):
+def state_rows(p):
+    """How many rows of the state model ``p`` integrates: 8 with the unsprung mass, else 6."""
+    return STATE_SIZE if p.load_mode == LOAD_TIRE else UNSPRUNG
+
+
+@inline
+def contact(z, zdot, omega, bristle, zu, zudot, speed, p):
     """Everything at the contact patch for one state.
 
     Returns ``(strut, load, radius, slip_vel, slip, bristle_rate, mu)`` in
-    [N, N, m, m/s, -, m/s, -]; p is a :class:`~.types.LandingModel`.
+    [N, N, m, m/s, -, m/s, -]; p is a :class:`~.types.LandingModel`. zu, zudot:
+    the unsprung mass's displacement [m] and rate [m/s] (vertical_load =
+    "tire"; zero otherwise).
     """
-    strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
-    if p.load_mode == LOAD_GEAR:
-        load = tire_load(strut, p.wheels)  # eq. 2
+    if p.load_mode == LOAD_TIRE:
+        # The strut works between the aircraft and the unsprung mass, whose
+        # displacement is the tire's deflection (the two-mass gear).
+        strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
+        load = spring_load(zu, p.tire_stiffness)
     else:
-        load = p.static_load
+        strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
+        if p.load_mode == LOAD_GEAR:
+            load = tire_load(strut, p.wheels)  # eq. 2
+        else:
+            load = p.static_load
     if p.radius_mode == RADIUS_DYNAMIC:
         radius = rolling_radius(load, p.tire_radius, p.tire_stiffness)  # eq. 8
     else:
@@ -56,15 +80,21 @@ def contact(z, zdot, omega, bristle, speed, p):
 
 
 @inline
-def rates(z, zdot, omega, bristle, speed, p):
+def rates(z, zdot, omega, bristle, zu, zudot, speed, p):
     """Time derivatives of the state and what the integrator observes there.
 
-    Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, load [N], slip [-], mu [-])``:
-    the observables come free with the derivatives, so the FSAL stage at the
-    end of a step also gives that step's peaks and slip.
+    Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, ż_u, z̈_u, load [N],
+    slip [-], mu [-])``: the observables come free with the derivatives, so
+    the FSAL stage at the end of a step also gives that step's peaks and slip.
     """
-    strut, load, radius, vr, slip, dbristle, mu = contact(z, zdot, omega, bristle, speed, p)
+    strut, load, radius, vr, slip, dbristle, mu = contact(
+        z, zdot, omega, bristle, zu, zudot, speed, p
+    )
     drag = mu * load  # F_x
+    if p.load_mode == LOAD_TIRE:
+        zuddot = unsprung_acceleration(strut, load, p.wheels, p.unsprung_mass, p.gravity)
+    else:
+        zuddot = 0.0
     return (
         zdot,
         strut_acceleration(strut, p.mass, p.gravity),  # eq. 1
@@ -72,6 +102,8 @@ def rates(z, zdot, omega, bristle, speed, p):
         dbristle,
         wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26
         friction_power(drag, vr),
+        zudot,
+        zuddot,
         load,
         slip,
         mu,

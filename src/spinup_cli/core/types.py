@@ -12,7 +12,7 @@ from typing import NamedTuple
 DEFAULT_WIDTH = 64
 
 # Model switches of docs/model.md, as the integers the kernels branch on.
-LOAD_GEAR, LOAD_STATIC = 0, 1
+LOAD_GEAR, LOAD_STATIC, LOAD_TIRE = 0, 1, 2
 RADIUS_DYNAMIC, RADIUS_STATIC = 0, 1
 METHOD_ADAPTIVE, METHOD_FIXED = 0, 1
 
@@ -46,6 +46,7 @@ HISTORY_COLUMNS = (
     "strut_velocity",  # m/s
     "bristle_deflection",  # m
     "friction_power",  # W
+    "tire_deflection",  # m
 )
 
 
@@ -56,6 +57,7 @@ class LandingModel(NamedTuple):
     wheels: float  # main-gear wheels n [-]
     gear_stiffness: float  # k [N/m], all struts together
     gear_damping: float  # c [N s/m]
+    unsprung_mass: float  # m_u [kg], all legs: the two-mass gear of LOAD_TIRE
     gravity: float  # g [m/s^2]
     tire_radius: float  # unloaded radius R [m]
     tire_stiffness: float  # vertical stiffness k_t [N/m]
@@ -69,7 +71,7 @@ class LandingModel(NamedTuple):
     friction_limit: float  # saturation of |μ| [-], inf for "none"
     static_load: float  # m g / n [N]: the load of vertical_load = "static"
     static_radius: float  # r_e under the static load [m]
-    load_mode: int  # LOAD_GEAR | LOAD_STATIC
+    load_mode: int  # LOAD_GEAR | LOAD_STATIC | LOAD_TIRE
     radius_mode: int  # RADIUS_DYNAMIC | RADIUS_STATIC
     wear_slip_mode: int  # index into physics.wear.WEAR_SLIP_MODES
 

@@ -1,4 +1,5 @@
-"""Main-gear strut dynamics and the vertical load on one tire (docs/model.md eqs. 1-2)."""
+"""Main-gear strut dynamics and the vertical load on one tire (docs/model.md
+eqs. 1-2, and the two-mass gear of vertical_load = "tire")."""
 
 
 def strut_force(compression, compression_rate, stiffness, damping):
@@ -30,3 +31,14 @@ def tire_load(strut, wheels):
 def static_tire_load(mass, gravity, wheels):
     """Static load on one tire, ``m g / n`` [N]: mass [kg], gravity [m/s^2]."""
     return mass * gravity / wheels
+
+
+def unsprung_acceleration(strut, tire_load_, wheels, unsprung_mass, gravity):
+    """``z̈_u`` of the two-mass gear, ``m_u z̈_u = m_u g + F_s - n F_R`` [m/s^2].
+
+    The axles, wheels and brakes between strut and tires (docs/model.md,
+    "The two-mass gear"; Milwitzky & Cook 1953). strut: F_s [N]; tire_load_:
+    F_R on one tire [N]; wheels n [-]; unsprung_mass m_u of all legs [kg];
+    gravity [m/s^2].
+    """
+    return gravity + (strut - wheels * tire_load_) * (1.0 / unsprung_mass)

@@ -1,6 +1,16 @@
 """Tire deflection, rolling radius and slip (docs/model.md eqs. 3-8, 10, 12)."""
 
 
+def spring_load(deflection, vertical_stiffness):
+    """Load of a tire deflected by δ, ``F_R = k_t max(δ, 0)`` [N].
+
+    A tire off the ground (δ < 0) carries nothing. deflection [m],
+    vertical_stiffness [N/m]. The tire of vertical_load = "tire", where δ is
+    the unsprung mass's displacement z_u.
+    """
+    return vertical_stiffness * deflection if deflection > 0.0 else 0.0
+
+
 def rolling_radius(load, radius, vertical_stiffness):
     """Effective rolling radius ``r_e = R - δ/3`` with ``δ = F_R / k_t`` [m].
 
