@@ -52,7 +52,7 @@ def test_friction_work_equals_rotational_energy():
 
 
 @pytest.mark.parametrize("friction_limit", ['"none"', "0.3"])
-@pytest.mark.parametrize("vertical_load", ["gear", "static"])
+@pytest.mark.parametrize("vertical_load", ["gear", "static", "tire"])
 @pytest.mark.parametrize("s0", [1.0, 0.6])
 def test_the_heat_of_a_spin_up_at_a_constant_radius(s0, vertical_load, friction_limit):
     """With r constant and the wheel rolling at the end, ω(T) = v / r, so the

@@ -34,7 +34,7 @@ def test_vertical_load_static_holds_the_static_load():
     assert np.allclose(h["strut_compression"], z_gear, rtol=0, atol=1e-6)  # interp error
 
 
-@pytest.mark.parametrize("load", ["gear", "static"])
+@pytest.mark.parametrize("load", ["gear", "static", "tire"])
 def test_rolling_radius(load):
     dyn = run_landing(parse_config(TIGHT + f'[model]\nvertical_load = "{load}"\n'), history=True)
     h = dyn.history

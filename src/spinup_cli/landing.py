@@ -64,9 +64,9 @@ COLUMN_DESCRIPTIONS = {
     "energy_rubber_mass": "tread mass worn away, energy_wear_volume times [tire] tread_density",
     "spinup_time": "first time |lambda| <= 0.01; NaN with status ok when the wheel has "
     "not spun up within [solver] duration",
-    "peak_load": "largest vertical tire load F_R over the accepted steps",
-    "peak_friction": "largest |mu| over the accepted steps",
-    "peak_drag": "largest drag |F_x| = |mu| F_R over the accepted steps",
+    "peak_load": "largest vertical tire load F_R of the solution",
+    "peak_friction": "largest |mu| of the solution",
+    "peak_drag": "largest drag |F_x| = |mu| F_R of the solution",
     "peak_drag_time": "when peak_drag occurs, from touchdown",
     "friction_energy": "the integral of F_x v_r: friction work the wheel does not take, heat at "
     "the contact patch",

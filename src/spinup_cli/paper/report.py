@@ -233,7 +233,7 @@ def _loads_section(runs, best):
         "",
         "The baseline landing (75.6 m/s, 2 m/s) of one main-gear tire under the default "
         f"switches and under the closest combination ({_switches(best)}): the spin-up drag "
-        "F_x = μ F_R at its peak (over the accepted steps) and the vertical load then, the "
+        "F_x = μ F_R at its peak (located on the dense output) and the vertical load then, the "
         "friction energy ∫ F_x v_r dt (the heat of the skid) and the wheel's kinetic energy "
         "½ I (ω(T)² − ω(0)²), whose sum is the drag's work on the aircraft.",
         "",
