@@ -20,6 +20,7 @@ from .core.types import (
     RADIUS_STATIC,
     LandingModel,
     SolverSettings,
+    TwoMassModel,
 )
 from .physics import gear, tire, wheel
 from .physics.wear import WEAR_SLIP_MODES
@@ -168,7 +169,6 @@ MODEL_PARAMETERS = {
     "wheels": "aircraft.main_gear_wheels",
     "gear_stiffness": "aircraft.gear_stiffness",
     "gear_damping": "aircraft.gear_damping",
-    "unsprung_mass": "aircraft.unsprung_mass",
     "gravity": "aircraft.gravity",
     "tire_radius": "tire.radius",
     "tire_stiffness": "tire.vertical_stiffness",
@@ -190,10 +190,12 @@ def model_from_values(values):
     A float field is an array where its values are (a parameter sweep, see
     core.lanes); the switches (model.vertical_load, rolling_radius,
     wear_slip) are one value each. friction_limit "none" is inf.
+    vertical_load = "tire" gives a :class:`TwoMassModel`, which carries the
+    unsprung mass as well.
     """
     load, radius, inertia = static_values(values)
     limit = values["model.friction_limit"]
-    return LandingModel(
+    model = LandingModel(
         **{field: _number(values[name]) for field, name in MODEL_PARAMETERS.items()},
         inertia=_number(inertia),
         friction_limit=math.inf if isinstance(limit, str) else _number(limit),
@@ -205,6 +207,9 @@ def model_from_values(values):
         ),
         wear_slip_mode=WEAR_SLIP_MODES.index(values["model.wear_slip"]),
     )
+    if model.load_mode == LOAD_TIRE:
+        return TwoMassModel(*model, unsprung_mass=_number(values["aircraft.unsprung_mass"]))
+    return model
 
 
 def landing_model(config):

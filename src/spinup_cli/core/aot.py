@@ -61,14 +61,19 @@ def build_key():
 
 
 def varying(model):
-    """The fields of a LandingModel that hold one value per landing (core.lanes).
+    """The fields of a model that hold one value per landing (core.lanes), after
+    the model's class where it is not a LandingModel (a TwoMassModel).
 
-    Each such set is a kernel of its own, and a module of its own: a
+    Each such key is a kernel of its own, and a module of its own: a
     parameter sweep loads its kernel without numba too.
     """
     if model is None:
         return ()
-    return tuple(n for n, v in zip(model._fields, model, strict=True) if getattr(v, "ndim", 0) > 0)
+    fields = tuple(
+        n for n, v in zip(model._fields, model, strict=True) if getattr(v, "ndim", 0) > 0
+    )
+    kind = type(model).__name__
+    return fields if kind == "LandingModel" else (kind, *fields)
 
 
 def _module_name(fields):

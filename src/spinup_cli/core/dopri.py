@@ -30,6 +30,7 @@ from .rhs import (
     friction_power,
     rates,
     state_rows,
+    two_mass,
 )
 from .types import (
     HISTORY_COLUMNS,
@@ -157,8 +158,9 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
         out[3, lane] = d3
         out[4, lane] = d4
         out[5, lane] = d5
-        out[6, lane] = d6
-        out[7, lane] = d7
+        if two_mass(p):  # a constant: the other models write no unsprung rows
+            out[UNSPRUNG, lane] = d6
+            out[UNSPRUNG_RATE, lane] = d7
         if observed:
             obs[OBS_LOAD, lane] = load
             obs[OBS_SLIP, lane] = slip
@@ -361,7 +363,7 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    if state_rows(p) > UNSPRUNG:
+    if two_mass(p):
         Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
     last_node(obs, lane, stats)

@@ -11,8 +11,8 @@ they always had, in the same order, to the same bits: their loops stop at
 """
 
 from ..physics import energy, friction, gear, tire, wear, wheel
-from ._jit import inline
-from .types import LOAD_GEAR, LOAD_TIRE, RADIUS_DYNAMIC
+from ._jit import inline, overload
+from .types import LOAD_GEAR, RADIUS_DYNAMIC, TwoMassModel
 
 Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
 STATE_SIZE = 8
@@ -40,10 +40,37 @@ wear_rate = inline(wear.wear_rate)
 friction_power = inline(energy.friction_power)
 
 
+def two_mass(p):
+    """Whether ``p`` is the two-mass gear's model (a :class:`~.types.TwoMassModel`).
+
+    Compiled, a constant of ``p``'s type: the other models' kernels hold no
+    trace of the unsprung mass, and their loops stop at its rows.
+    """
+    return isinstance(p, TwoMassModel)
+
+
+def unsprung_mass(p):
+    """``p``'s unsprung mass m_u [kg]; 1.0, never used, for a model without one."""
+    return p.unsprung_mass if two_mass(p) else 1.0
+
+
+@overload(two_mass, inline="always")
+def _two_mass(p):
+    answer = p.instance_class is TwoMassModel
+    return lambda p: answer
+
+
+@overload(unsprung_mass, inline="always")
+def _unsprung_mass(p):
+    if p.instance_class is TwoMassModel:
+        return lambda p: p.unsprung_mass
+    return lambda p: 1.0
+
+
 @inline
 def state_rows(p):
     """How many rows of the state model ``p`` integrates: 8 with the unsprung mass, else 6."""
-    return STATE_SIZE if p.load_mode == LOAD_TIRE else UNSPRUNG
+    return STATE_SIZE if two_mass(p) else UNSPRUNG
 
 
 @inline
@@ -55,7 +82,7 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, p):
     the unsprung mass's displacement [m] and rate [m/s] (vertical_load =
     "tire"; zero otherwise).
     """
-    if p.load_mode == LOAD_TIRE:
+    if two_mass(p):
         # The strut works between the aircraft and the unsprung mass, whose
         # displacement is the tire's deflection (the two-mass gear).
         strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
@@ -91,8 +118,8 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, p):
         z, zdot, omega, bristle, zu, zudot, speed, p
     )
     drag = mu * load  # F_x
-    if p.load_mode == LOAD_TIRE:
-        zuddot = unsprung_acceleration(strut, load, p.wheels, p.unsprung_mass, p.gravity)
+    if two_mass(p):
+        zuddot = unsprung_acceleration(strut, load, p.wheels, unsprung_mass(p), p.gravity)
     else:
         zuddot = 0.0
     return (

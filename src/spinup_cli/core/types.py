@@ -5,6 +5,7 @@ numba freezes globals into its cache. A NamedTuple's field names are part of
 its numba type, so a change of layout is a new signature, never a stale one.
 """
 
+from collections import namedtuple
 from typing import NamedTuple
 
 #: Lanes of the batched kernel (core.batch), unless a caller asks for other:
@@ -57,7 +58,6 @@ class LandingModel(NamedTuple):
     wheels: float  # main-gear wheels n [-]
     gear_stiffness: float  # k [N/m], all struts together
     gear_damping: float  # c [N s/m]
-    unsprung_mass: float  # m_u [kg], all legs: the two-mass gear of LOAD_TIRE
     gravity: float  # g [m/s^2]
     tire_radius: float  # unloaded radius R [m]
     tire_stiffness: float  # vertical stiffness k_t [N/m]
@@ -74,6 +74,12 @@ class LandingModel(NamedTuple):
     load_mode: int  # LOAD_GEAR | LOAD_STATIC | LOAD_TIRE
     radius_mode: int  # RADIUS_DYNAMIC | RADIUS_STATIC
     wear_slip_mode: int  # index into physics.wear.WEAR_SLIP_MODES
+
+
+#: The model of vertical_load = "tire": LandingModel's fields and the unsprung
+#: mass m_u [kg] of all legs. A class of its own, so that the kernels know at
+#: compile time whether the state has the unsprung mass's rows (core.rhs).
+TwoMassModel = namedtuple("TwoMassModel", (*LandingModel._fields, "unsprung_mass"))
 
 
 class SolverSettings(NamedTuple):
