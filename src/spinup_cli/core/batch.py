@@ -49,7 +49,7 @@ from .dopri import (
     tally,
 )
 from .lanes import lane_storage, store_lane
-from .rhs import FRICTION_ENERGY, OMEGA, STATE_SIZE, WEAR, state_rows
+from .rhs import FRICTION_ENERGY, OMEGA, WEAR, state_rows
 from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
 
@@ -144,10 +144,13 @@ def integrate_points(
     """
     n = speeds.shape[0]
     lanes = max(1, min(width, n))
-    Y = np.zeros((STATE_SIZE, lanes))
-    Y_new = np.zeros((STATE_SIZE, lanes))
-    S = np.zeros((STATE_SIZE, lanes))
-    K = np.zeros((7, STATE_SIZE, lanes))
+    # The rows the model integrates only: two more for every model would
+    # take the stages of 64 lanes out of a 32 KiB L1 cache.
+    rows = state_rows(p)
+    Y = np.zeros((rows, lanes))
+    Y_new = np.zeros((rows, lanes))
+    S = np.zeros((rows, lanes))
+    K = np.zeros((7, rows, lanes))
     obs = np.zeros((3, lanes))
     stats = np.zeros((STATS, lanes))
     counts = np.zeros((3, lanes), dtype=np.int64)
@@ -170,7 +173,6 @@ def integrate_points(
     point = np.full(lanes, -1, dtype=np.int64)
     # The model each lane runs: p itself, unless p varies by landing.
     P = lane_storage(p, lanes)
-    rows = state_rows(p)  # of the state, which the plain steps copy
 
     queued = 0
     active = 0

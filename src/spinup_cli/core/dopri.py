@@ -132,6 +132,18 @@ OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
+def unsprung(S, lane, p):
+    """z_u [m] of the state ``S[:, lane]``: 0 for a model without the row (a constant)."""
+    return S[UNSPRUNG, lane] if two_mass(p) else 0.0
+
+
+@inline
+def unsprung_rate(S, lane, p):
+    """ż_u [m/s] of the state ``S[:, lane]``: 0 for a model without the row."""
+    return S[UNSPRUNG_RATE, lane] if two_mass(p) else 0.0
+
+
+@inline
 def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
     """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too if ``observed``.
 
@@ -147,8 +159,8 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
             S[1, lane],
             S[2, lane],
             S[3, lane],
-            S[UNSPRUNG, lane],
-            S[UNSPRUNG_RATE, lane],
+            unsprung(S, lane, p),
+            unsprung_rate(S, lane, p),
             speeds[lane],
             lane_model(p, lane),
         )
@@ -233,7 +245,7 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
     d1 = math.sqrt(d1 / (rows - 1))
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, s.duration)
-    for i in range(STATE_SIZE):
+    for i in range(rows):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
     evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1)
     d2 = 0.0
@@ -359,7 +371,7 @@ def last_node(obs, lane, stats):
 @inline
 def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
     """Set up a landing at touchdown in ``lane``, at ``speeds[lane]``; return its first step [s]."""
-    for i in range(STATE_SIZE):
+    for i in range(Y.shape[0]):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
@@ -482,7 +494,7 @@ def dense_state(Y, K, lane, h, theta, out):
     t2 = theta * theta
     t3 = t2 * theta
     t4 = t3 * theta
-    for i in range(STATE_SIZE):
+    for i in range(Y.shape[0]):
         acc = 0.0
         for st in range(7):
             w = DENSE[st, 0] * theta + DENSE[st, 1] * t2 + DENSE[st, 2] * t3 + DENSE[st, 3] * t4
@@ -498,8 +510,8 @@ def contact_in(S, lane, speed, p):
         S[1, lane],
         S[2, lane],
         S[3, lane],
-        S[UNSPRUNG, lane],
-        S[UNSPRUNG_RATE, lane],
+        unsprung(S, lane, p),
+        unsprung_rate(S, lane, p),
         speed,
         p,
     )
@@ -550,7 +562,7 @@ def accept(Y, Y_new, K, obs, lane, stats, counts):
     """
     counts[STEPS, lane] += 1
     last_node(obs, lane, stats)
-    for i in range(STATE_SIZE):
+    for i in range(Y.shape[0]):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
 
@@ -573,8 +585,8 @@ def record_row(history, row, t, Y, speed, p):
     history[row, 7] = Y[WEAR, 0]
     # The strut's own compression: of the aircraft against the unsprung mass
     # (rows zero but under vertical_load = "tire").
-    history[row, 8] = Y[0, 0] - Y[UNSPRUNG, 0]
-    history[row, 9] = Y[1, 0] - Y[UNSPRUNG_RATE, 0]
+    history[row, 8] = Y[0, 0] - unsprung(Y, 0, p)
+    history[row, 9] = Y[1, 0] - unsprung_rate(Y, 0, p)
     history[row, 10] = Y[3, 0]
     history[row, 11] = friction_power(mu * load, vr)
     history[row, 12] = load * (1.0 / p.tire_stiffness)  # δ = F_R / k_t (eq. 5)
@@ -598,11 +610,11 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
     the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
     """
-    # Zeros: rows a model does not integrate (state_rows) stay zero.
-    Y = np.zeros((STATE_SIZE, 1))
-    Y_new = np.zeros((STATE_SIZE, 1))
-    S = np.zeros((STATE_SIZE, 1))
-    K = np.zeros((7, STATE_SIZE, 1))
+    rows = state_rows(p)
+    Y = np.empty((rows, 1))
+    Y_new = np.empty((rows, 1))
+    S = np.empty((rows, 1))
+    K = np.empty((7, rows, 1))
     obs = np.empty((3, 1))
     h = np.empty(1)
     speeds = np.full(1, speed)
