@@ -30,7 +30,8 @@ from .rhs import (
     friction_power,
     rates,
     state_rows,
-    two_mass,
+    store_unsprung,
+    unsprung_state,
 )
 from .types import (
     HISTORY_COLUMNS,
@@ -132,37 +133,21 @@ OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
-def unsprung(S, lane, p):
-    """z_u [m] of the state ``S[:, lane]``: 0 for a model without the row (a constant)."""
-    return S[UNSPRUNG, lane] if two_mass(p) else 0.0
-
-
-@inline
-def unsprung_rate(S, lane, p):
-    """ż_u [m/s] of the state ``S[:, lane]``: 0 for a model without the row."""
-    return S[UNSPRUNG_RATE, lane] if two_mass(p) else 0.0
-
-
-@inline
-def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
+def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
     """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too if ``observed``.
 
     The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
     passed per lane, it vectorises and needs no reference counting. Lanes
     that are idle compute on stale values, which is cheaper than asking.
     ``observed``, a literal, is true where the observables are read: at
-    touchdown and at the end of a step (FSAL).
+    touchdown and at the end of a step (FSAL); ``unsprung``, a literal, where
+    the state has the unsprung mass's rows.
     """
     for lane in range(first, stop):
+        zu = S[UNSPRUNG, lane] if unsprung else 0.0
+        zudot = S[UNSPRUNG_RATE, lane] if unsprung else 0.0
         d0, d1, d2, d3, d4, d5, d6, d7, load, slip, mu = rates(
-            S[0, lane],
-            S[1, lane],
-            S[2, lane],
-            S[3, lane],
-            unsprung(S, lane, p),
-            unsprung_rate(S, lane, p),
-            speeds[lane],
-            lane_model(p, lane),
+            S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speeds[lane], lane_model(p, lane)
         )
         out[0, lane] = d0
         out[1, lane] = d1
@@ -170,13 +155,22 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
         out[3, lane] = d3
         out[4, lane] = d4
         out[5, lane] = d5
-        if two_mass(p):  # a constant: the other models write no unsprung rows
+        if unsprung:
             out[UNSPRUNG, lane] = d6
             out[UNSPRUNG_RATE, lane] = d7
         if observed:
             obs[OBS_LOAD, lane] = load
             obs[OBS_SLIP, lane] = slip
             obs[OBS_MU, lane] = mu
+
+
+@inline
+def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
+    """:func:`evaluate_rows` with the rows of model ``p`` (:func:`~.rhs.state_rows`)."""
+    if state_rows(p) == STATE_SIZE:
+        evaluate_rows(S, speeds, p, out, observed, obs, first, stop, True)
+    else:
+        evaluate_rows(S, speeds, p, out, observed, obs, first, stop, False)
 
 
 @inline
@@ -375,8 +369,7 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    if two_mass(p):
-        Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
+    store_unsprung(Y, lane, 0.0, sink_rate, p)  # the unsprung mass lands with the aircraft
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
     last_node(obs, lane, stats)
     for which in range(PEAKED):
@@ -505,16 +498,8 @@ def dense_state(Y, K, lane, h, theta, out):
 @inline
 def contact_in(S, lane, speed, p):
     """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths)."""
-    return contact(
-        S[0, lane],
-        S[1, lane],
-        S[2, lane],
-        S[3, lane],
-        unsprung(S, lane, p),
-        unsprung_rate(S, lane, p),
-        speed,
-        p,
-    )
+    zu, zudot = unsprung_state(S, lane, p)
+    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p)
 
 
 @inline
@@ -574,7 +559,8 @@ def record_row(history, row, t, Y, speed, p):
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
-    strut, load, radius, vr, slip, dbristle, mu = contact_in(Y, 0, speed, p)
+    strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p)
+    zu, zudot = unsprung_state(Y, 0, p)
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
@@ -585,8 +571,8 @@ def record_row(history, row, t, Y, speed, p):
     history[row, 7] = Y[WEAR, 0]
     # The strut's own compression: of the aircraft against the unsprung mass
     # (rows zero but under vertical_load = "tire").
-    history[row, 8] = Y[0, 0] - unsprung(Y, 0, p)
-    history[row, 9] = Y[1, 0] - unsprung_rate(Y, 0, p)
+    history[row, 8] = Y[0, 0] - zu
+    history[row, 9] = Y[1, 0] - zudot
     history[row, 10] = Y[3, 0]
     history[row, 11] = friction_power(mu * load, vr)
     history[row, 12] = load * (1.0 / p.tire_stiffness)  # δ = F_R / k_t (eq. 5)
