@@ -30,8 +30,6 @@ from .rhs import (
     friction_power,
     rates,
     state_rows,
-    store_unsprung,
-    unsprung_state,
 )
 from .types import (
     HISTORY_COLUMNS,
@@ -147,7 +145,15 @@ def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
         zu = S[UNSPRUNG, lane] if unsprung else 0.0
         zudot = S[UNSPRUNG_RATE, lane] if unsprung else 0.0
         d0, d1, d2, d3, d4, d5, d6, d7, load, slip, mu = rates(
-            S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speeds[lane], lane_model(p, lane)
+            S[0, lane],
+            S[1, lane],
+            S[2, lane],
+            S[3, lane],
+            zu,
+            zudot,
+            speeds[lane],
+            lane_model(p, lane),
+            unsprung,
         )
         out[0, lane] = d0
         out[1, lane] = d1
@@ -369,7 +375,8 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    store_unsprung(Y, lane, 0.0, sink_rate, p)  # the unsprung mass lands with the aircraft
+    if state_rows(p) == STATE_SIZE:
+        Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
     last_node(obs, lane, stats)
     for which in range(PEAKED):
@@ -498,8 +505,11 @@ def dense_state(Y, K, lane, h, theta, out):
 @inline
 def contact_in(S, lane, speed, p):
     """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths)."""
-    zu, zudot = unsprung_state(S, lane, p)
-    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p)
+    z, zdot, omega, bristle = S[0, lane], S[1, lane], S[2, lane], S[3, lane]
+    if state_rows(p) == STATE_SIZE:
+        zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
+        return contact(z, zdot, omega, bristle, zu, zudot, speed, p, True)
+    return contact(z, zdot, omega, bristle, 0.0, 0.0, speed, p, False)
 
 
 @inline
@@ -560,7 +570,9 @@ def record_row(history, row, t, Y, speed, p):
         grown[: history.shape[0]] = history
         history = grown
     strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p)
-    zu, zudot = unsprung_state(Y, 0, p)
+    two_mass = state_rows(p) == STATE_SIZE
+    zu = Y[UNSPRUNG, 0] if two_mass else 0.0
+    zudot = Y[UNSPRUNG_RATE, 0] if two_mass else 0.0
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load

@@ -45,13 +45,51 @@ def two_mass(p):
     return isinstance(p, TwoMassModel)
 
 
-# What depends on the gear's model is chosen by the model's type as numba
-# compiles (the overloads below), not by a branch in the kernel: a branch,
-# even on a constant, left the one-mass kernels 14 % slower (make bench).
+def state_rows(p):
+    """How many rows of the state model ``p`` integrates: 8 with the unsprung mass, else 6.
+
+    Compiled, a constant of p's type. The kernels choose by it, outside their
+    loops over lanes, and pass the choice on as a literal (``unsprung``): a
+    branch on it inside those loops, even on a constant, left the one-mass
+    kernels 14 % slower, and a call chosen by type there 5 % (make bench).
+    """
+    return STATE_SIZE if two_mass(p) else UNSPRUNG
+
+
+def unsprung_mass(p):
+    """m_u [kg] of a two-mass model; 1.0, never used, for any other (both compile)."""
+    return p.unsprung_mass if two_mass(p) else 1.0
+
+
+@overload(state_rows, inline="always")
+def _state_rows(p):
+    rows = STATE_SIZE if p.instance_class is TwoMassModel else UNSPRUNG
+    return lambda p: rows
+
+
+@overload(unsprung_mass, inline="always")
+def _unsprung_mass(p):
+    if p.instance_class is TwoMassModel:
+        return lambda p: p.unsprung_mass
+    return lambda p: 1.0
 
 
 @inline
-def _one_mass_forces(z, zdot, zu, zudot, p):
+def gear_forces(z, zdot, zu, zudot, p, unsprung):
+    """``(F_s [N], F_R [N], z̈_u [m/s^2])``: the strut's force, the load on one tire,
+    and the unsprung mass's acceleration.
+
+    One-mass gear: ``F_s = c ż + k z``, F_R from eq. 2 (``vertical_load =
+    "gear"``) or m g / n (``"static"``), z̈_u = 0. Two-mass gear (``"tire"``,
+    ``unsprung`` true): the strut works between aircraft and unsprung mass,
+    whose displacement is the tire's deflection, ``F_s = k (z - z_u) + c (ż -
+    ż_u)``, ``F_R = k_t max(z_u, 0)``, ``m_u z̈_u = m_u g + F_s - n F_R``.
+    z [m], ż [m/s], z_u [m], ż_u [m/s].
+    """
+    if unsprung:
+        strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
+        load = spring_load(zu, p.tire_stiffness)
+        return strut, load, unsprung_acceleration(strut, load, p.wheels, unsprung_mass(p), p.gravity)
     strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
     if p.load_mode == LOAD_GEAR:
         load = tire_load(strut, p.wheels)  # eq. 2
@@ -61,110 +99,16 @@ def _one_mass_forces(z, zdot, zu, zudot, p):
 
 
 @inline
-def _two_mass_forces(z, zdot, zu, zudot, p):
-    # The strut works between aircraft and unsprung mass, whose displacement
-    # is the tire's deflection.
-    strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
-    load = spring_load(zu, p.tire_stiffness)
-    return strut, load, unsprung_acceleration(strut, load, p.wheels, p.unsprung_mass, p.gravity)
-
-
-@inline
-def _one_mass_rows(p):
-    return UNSPRUNG
-
-
-@inline
-def _two_mass_rows(p):
-    return STATE_SIZE
-
-
-@inline
-def _no_unsprung_state(S, lane, p):
-    return 0.0, 0.0
-
-
-@inline
-def _unsprung_state(S, lane, p):
-    return S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
-
-
-@inline
-def _store_nothing(S, lane, zu, zudot, p):
-    pass
-
-
-@inline
-def _store_unsprung(S, lane, zu, zudot, p):
-    S[UNSPRUNG, lane] = zu
-    S[UNSPRUNG_RATE, lane] = zudot
-
-
-def _for_gear(p, one_mass, two_masses):
-    """The version for model ``p``: a value in Python, a numba type when compiling
-    (an overload then returns the Python function)."""
-    if isinstance(p, tuple):
-        return two_masses if two_mass(p) else one_mass
-    return (two_masses if p.instance_class is TwoMassModel else one_mass).py_func
-
-
-def gear_forces(z, zdot, zu, zudot, p):
-    """``(F_s [N], F_R [N], z̈_u [m/s^2])``: the strut's force, the load on one tire,
-    and the unsprung mass's acceleration.
-
-    One-mass gear: ``F_s = c ż + k z``, F_R from eq. 2 (``vertical_load =
-    "gear"``) or m g / n (``"static"``), z̈_u = 0. Two-mass gear (``"tire"``):
-    ``F_s = k (z - z_u) + c (ż - ż_u)``, ``F_R = k_t max(z_u, 0)``,
-    ``m_u z̈_u = m_u g + F_s - n F_R``. z [m], ż [m/s], z_u [m], ż_u [m/s].
-    """
-    return _for_gear(p, _one_mass_forces, _two_mass_forces)(z, zdot, zu, zudot, p)
-
-
-def state_rows(p):
-    """How many rows of the state model ``p`` integrates: 8 with the unsprung mass, else 6."""
-    return _for_gear(p, _one_mass_rows, _two_mass_rows)(p)
-
-
-def unsprung_state(S, lane, p):
-    """``(z_u [m], ż_u [m/s])`` of ``S[:, lane]``; zeros for a model without them."""
-    return _for_gear(p, _no_unsprung_state, _unsprung_state)(S, lane, p)
-
-
-def store_unsprung(S, lane, zu, zudot, p):
-    """Store z_u and ż_u (or their rates) into ``S[:, lane]``; nothing for a model without them."""
-    _for_gear(p, _store_nothing, _store_unsprung)(S, lane, zu, zudot, p)
-
-
-@overload(gear_forces)
-def _gear_forces(z, zdot, zu, zudot, p):
-    return _for_gear(p, _one_mass_forces, _two_mass_forces)
-
-
-@overload(state_rows)
-def _state_rows(p):
-    return _for_gear(p, _one_mass_rows, _two_mass_rows)
-
-
-@overload(unsprung_state)
-def _unsprung_state_of(S, lane, p):
-    return _for_gear(p, _no_unsprung_state, _unsprung_state)
-
-
-@overload(store_unsprung)
-def _store_unsprung_of(S, lane, zu, zudot, p):
-    return _for_gear(p, _store_nothing, _store_unsprung)
-
-
-@inline
-def contact(z, zdot, omega, bristle, zu, zudot, speed, p):
+def contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     """Everything at the contact patch for one state.
 
     Returns ``(strut, load, radius, slip_vel, slip, bristle_rate, mu, z̈_u)`` in
     [N, N, m, m/s, -, m/s, -, m/s^2]; p is a :class:`~.types.LandingModel` or
     :class:`~.types.TwoMassModel`. zu, zudot: the unsprung mass's
-    displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise).
+    displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise);
+    unsprung: a literal, whether ``p`` has them (:func:`state_rows`).
     """
-    strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p)  # eqs. 1-2, or the two-mass gear
+    strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
         radius = rolling_radius(load, p.tire_radius, p.tire_stiffness)  # eq. 8
     else:
@@ -179,7 +123,7 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, p):
 
 
 @inline
-def rates(z, zdot, omega, bristle, zu, zudot, speed, p):
+def rates(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     """Time derivatives of the state and what the integrator observes there.
 
     Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, ż_u, z̈_u, load [N],
@@ -187,7 +131,7 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, p):
     the FSAL stage at the end of a step also gives that step's peaks and slip.
     """
     strut, load, radius, vr, slip, dbristle, mu, zuddot = contact(
-        z, zdot, omega, bristle, zu, zudot, speed, p
+        z, zdot, omega, bristle, zu, zudot, speed, p, unsprung
     )
     drag = mu * load  # F_x
     return (
