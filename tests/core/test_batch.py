@@ -47,16 +47,16 @@ ALL_STATUSES = {
 def single(p, s, speed, sink, omega0):
     """One landing by the one-landing kernel, its results in the batched kernel's order."""
     stats, counts, _, state = integrate_landing(p, s, speed, sink, omega0, False, NO_ABORT)
-    spin, peaks = stats[2], (stats[0], stats[1], stats[3], stats[4])
+    spin, peaks = stats[3], (stats[0], stats[1], stats[2], stats[4])
     return np.array([state[4], spin, *peaks, state[5], state[2]]), counts
 
 
-def mixed_batch(n, seed, width):
+def mixed_batch(n, seed, width, model='[model]\nfriction_limit = "none"\n'):
     """``n`` random landings over every solver of SOLVERS, through the batched kernel.
 
     Returns ``(p, solvers, which, speeds, sinks, omega0s, real, ints)``.
     """
-    p = landing_model(parse_config('[model]\nfriction_limit = "none"\n'))
+    p = landing_model(parse_config(model))
     solvers = tuple(solver_settings(parse_config(text)) for text in SOLVERS)
     rng = np.random.default_rng(seed)
     which = rng.integers(0, len(solvers), n)
@@ -69,10 +69,19 @@ def mixed_batch(n, seed, width):
     return p, solvers, which, speeds, sinks, omega0s, real, ints
 
 
-@pytest.mark.parametrize("width", [1, 3, 8, 64])
-def test_lanes_match_the_one_landing_kernel_to_the_bit(width):
+@pytest.mark.parametrize(
+    "width, model",
+    [
+        (1, '[model]\nfriction_limit = "none"\n'),
+        (3, '[model]\nfriction_limit = "none"\n'),
+        (8, '[model]\nfriction_limit = "none"\n'),
+        (64, '[model]\nfriction_limit = "none"\n'),
+        (8, '[model]\nfriction_limit = "none"\nvertical_load = "tire"\n'),  # two more rows
+    ],
+)
+def test_lanes_match_the_one_landing_kernel_to_the_bit(width, model):
     n = 60
-    p, solvers, which, speeds, sinks, omega0s, real, ints = mixed_batch(n, 7, width)
+    p, solvers, which, speeds, sinks, omega0s, real, ints = mixed_batch(n, 7, width, model)
     statuses = set()
     steps = set()
     for k in range(n):
