@@ -151,6 +151,7 @@ def landing(
         peak_friction=peak(1)[1],
         peak_drag=drag,
         peak_drag_time=drag_time,
+        load_at_peak_drag=quantities(drag_time)[0],
         friction_energy=sol.y[-2, -1],
         wheel_energy=0.5 * inertia(p) * (w1**2 - w0**2),
         drag_work=sol.y[-1, -1],

@@ -63,6 +63,13 @@ def test_report_numbers_match_the_sweeps(tmp_path):
     assert f"| peak drag F_x [kN] | {static.summary['peak_drag'] / 1e3:.1f} |" in text
     heat = f"| friction energy (heat) [kJ] | {static.summary['friction_energy'] / 1e3:.2f} |"
     assert heat in text
+    # ... and the two-mass gear's paragraph is its own run's.
+    tire = load_config("configs/baseline.toml", ['model.vertical_load="tire"'])
+    two_mass = run_landing(tire, slip_ratio=1.0).summary
+    assert (
+        f"the static wheel's drag peaks at {two_mass['peak_drag'] / 1e3:.0f} kN at "
+        f"{two_mass['peak_drag_time']:.3f} s" in text
+    )
     with pytest.raises(ValueError, match="set CLOSEST in the Makefile"):
         build(table3, table4, static, prespun, 684125.0, cases[::-1], "configs/baseline.toml")
     figure = tmp_path / "sensitivity.png"

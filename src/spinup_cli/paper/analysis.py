@@ -138,17 +138,19 @@ def loads_and_energy(config_path, switches):
     (name -> value), for the static wheel (s0 = 1) and the pre-spun one (s0 = 0).
 
     Returns per s0 the run's summary and the vertical load F_R [N] at the
-    moment of its peak drag, read from its time history (the peak is taken
-    at the end of an accepted step, so the history has that row).
+    moment of its peak drag. That moment lies between the solver's steps (the
+    peak is located on the dense output): F_R is the last row of a run that
+    ends there.
     """
     overrides = [f"model.{key}={_toml(value)}" for key, value in switches.items()]
     config = load_config(config_path, overrides)
     cases = {}
     for s0 in (1.0, 0.0):
         result = run_landing(config, slip_ratio=s0, history=True)
-        history = result.history
-        row = int(np.argmin(np.abs(history["time"].to_numpy() - result.summary["peak_drag_time"])))
-        cases[s0] = dict(
-            result.summary, vertical_load_at_peak_drag=float(history["vertical_load"].iloc[row])
-        )
+        moment = result.summary["peak_drag_time"]
+        load = result.history["vertical_load"].iloc[0]  # at touchdown
+        if moment > 0.0:
+            ended = load_config(config_path, [*overrides, f"solver.duration={moment!r}"])
+            load = run_landing(ended, slip_ratio=s0, history=True).history["vertical_load"].iloc[-1]
+        cases[s0] = dict(result.summary, vertical_load_at_peak_drag=float(load))
     return cases

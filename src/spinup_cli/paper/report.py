@@ -48,7 +48,8 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity, 
     error = relative_error(wear3)
     worst = np.unravel_index(np.abs(error).argmax(), error.shape)
     ranking = switch_ranking()
-    default = next(r for r in ranking if all(r[k] == v[0] for k, v in SWITCHES.items()))
+    as_written = {k: v[0] for k, v in SWITCHES.items()}  # the default switches
+    default = next(r for r in ranking if all(r[k] == v for k, v in as_written.items()))
     best = ranking[0]
     _check_switches(sensitivity, {k: v[0] for k, v in SWITCHES.items()}, best)
     static = static_run.summary
@@ -134,7 +135,8 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity, 
         *_sensitivity_section(sensitivity, best),
         *_loads_section(
             {
-                "default": loads_and_energy(baseline, {k: v[0] for k, v in SWITCHES.items()}),
+                "default": loads_and_energy(baseline, as_written),
+                TWO_MASS: loads_and_energy(baseline, {**as_written, "vertical_load": "tire"}),
                 "closest": loads_and_energy(baseline, {k: best[k] for k in SWITCHES}),
             },
             best,
@@ -167,6 +169,9 @@ def build(table3, table4, static_run, prespun_run, touchdown_load, sensitivity, 
     ]
     return "\n".join(out)
 
+
+#: The loads section's run under the default switches but vertical_load = "tire".
+TWO_MASS = "two-mass gear"
 
 #: 14 CFR 25.479(d)(1): the drag of the level landing with the largest vertical
 #: reaction is at least this fraction of it; 25.473(e): μ need not exceed 0.8.
@@ -228,11 +233,30 @@ def _loads_section(runs, best):
             else f"differ by a factor {max(heat, archard) / min(heat, archard):.2f}."
         ),
     ]
+    two = runs[TWO_MASS]
+    two_static, two_prespun = two[1.0], two[0.0]
+    two_ratio = two_static["peak_drag"] / two_static["vertical_load_at_peak_drag"]
+    two_archard = two_prespun["wear"] / two_static["wear"]
+    two_heat = two_prespun["friction_energy"] / two_static["friction_energy"]
+    two_text = [
+        f"With the two-mass gear (vertical_load = \"tire\": an unsprung mass between strut "
+        "and tires, the tire starting unloaded) the static wheel's drag peaks at "
+        f"{two_static['peak_drag'] / 1e3:.0f} kN at {two_static['peak_drag_time']:.3f} s, "
+        f"{two_ratio:.0%} of the vertical load then, against {static['peak_drag'] / 1e3:.0f} kN "
+        f"at {static['peak_drag_time']:.3f} s under eq. 2; the tire's load climbs to its peak "
+        f"of {two_static['peak_load'] / 1e3:.0f} kN (eq. 2: {static['peak_load'] / 1e3:.0f} kN) "
+        f"and the wheel spins up in {two_static['spinup_time']:.3f} s "
+        f"(eq. 2: {static['spinup_time']:.3f} s).",
+        f"The pre-spun wheel's drag peaks at {two_prespun['peak_drag'] / 1e3:.1f} kN; pre-spun "
+        f"to static, Archard's V_N gives {two_archard:.2%} and the friction energy "
+        f"{two_heat:.2%}.",
+    ]
     return [
         "## Spin-up loads and energy",
         "",
         "The baseline landing (75.6 m/s, 2 m/s) of one main-gear tire under the default "
-        f"switches and under the closest combination ({_switches(best)}): the spin-up drag "
+        "switches, under them with the two-mass gear, and under the closest combination "
+        f"({_switches(best)}): the spin-up drag "
         "F_x = μ F_R at its peak (located on the dense output) and the vertical load then, the "
         "friction energy ∫ F_x v_r dt (the heat of the skid) and the wheel's kinetic energy "
         "½ I (ω(T)² − ω(0)²), whose sum is the drag's work on the aircraft.",
@@ -240,6 +264,8 @@ def _loads_section(runs, best):
         *lines,
         "",
         " ".join(text),
+        "",
+        " ".join(two_text),
         "",
     ]
 
