@@ -58,14 +58,20 @@ def derived_values(config):
 
     static_load [N], static_rolling_radius [m], wheel_inertia [kg m^2],
     zero_slip_wheel_speed [rad/s] at the [landing] touchdown speed,
-    touchdown_load [N] (eq. 2 at z = 0, ż = sink rate).
+    touchdown_load [N]: F_R at t = 0 under the config's vertical_load (eq. 2
+    at z = 0 and ż the sink rate, the static load, or 0 for the two-mass
+    gear, whose tire starts unloaded).
     """
     a = config.aircraft
     load, radius, inertia = static_values(parameter_values(config))
-    touchdown = gear.tire_load(
-        gear.strut_force(0.0, config.landing.sink_rate, a.gear_stiffness, a.gear_damping),
-        a.main_gear_wheels,
-    )
+    touchdown = {
+        "gear": gear.tire_load(
+            gear.strut_force(0.0, config.landing.sink_rate, a.gear_stiffness, a.gear_damping),
+            a.main_gear_wheels,
+        ),
+        "static": load,
+        "tire": 0.0,
+    }[config.model.vertical_load]
     return {
         "static_load": load,
         "static_rolling_radius": radius,

@@ -46,5 +46,7 @@ def test_the_vertical_load_at_the_peak_drag_is_the_oracles(vertical_load):
         ref = oracle_landing(s0, 75.6, 2.0, vertical_load=vertical_load)
         # The baseline's tolerances are 1e-3: its solution, not the oracle's, sets the gap.
         assert ours["peak_drag_time"] == pytest.approx(ref["peak_drag_time"], abs=1e-4)
-        assert ours["vertical_load_at_peak_drag"] == pytest.approx(ref["load_at_peak_drag"], rel=1e-3)
+        assert ours["vertical_load_at_peak_drag"] == pytest.approx(
+            ref["load_at_peak_drag"], rel=1e-3
+        )
         assert ours["peak_drag"] / ours["vertical_load_at_peak_drag"] <= 1.0 + 1e-12  # |μ| <= 1

@@ -181,7 +181,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
 
 @inline
 def stage_lanes(Y, K, h, stage, first, stop, out):
-    """``out = Y + h Σ_j a_sj K_j`` in rows ``first:stop``, every lane: where stage ``stage`` is evaluated.
+    """``out = Y + h Σ_j a_sj K_j`` in rows ``first:stop`` of every lane: stage ``stage``'s state.
 
     Called with a literal ``stage``: the sum over j unrolls, stays in a
     register and skips the zero weights (b_2 = 0), and the loop over lanes,

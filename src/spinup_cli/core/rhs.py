@@ -89,7 +89,11 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
     if unsprung:
         strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
         load = spring_load(zu, p.tire_stiffness)
-        return strut, load, unsprung_acceleration(strut, load, p.wheels, unsprung_mass(p), p.gravity)
+        return (
+            strut,
+            load,
+            unsprung_acceleration(strut, load, p.wheels, unsprung_mass(p), p.gravity),
+        )
     strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
     if p.load_mode == LOAD_GEAR:
         load = tire_load(strut, p.wheels)  # eq. 2

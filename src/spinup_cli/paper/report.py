@@ -226,12 +226,7 @@ def _loads_section(runs, best):
         f"{static['friction_energy'] / 1e3:.1f} kJ; spinning it up takes "
         f"{static['wheel_energy'] / 1e3:.1f} kJ, what a pre-spin device must supply instead.",
         f"Pre-spun to static, Archard's V_N gives {archard:.2%} and the friction energy "
-        f"{heat:.2%}: the two wear measures "
-        + (
-            "agree within a tenth."
-            if abs(heat / archard - 1) < 0.1
-            else f"differ by a factor {max(heat, archard) / min(heat, archard):.2f}."
-        ),
+        f"{heat:.2%}: {_agreement(archard, heat)}",
     ]
     two = runs[TWO_MASS]
     two_static, two_prespun = two[1.0], two[0.0]
@@ -239,17 +234,19 @@ def _loads_section(runs, best):
     two_archard = two_prespun["wear"] / two_static["wear"]
     two_heat = two_prespun["friction_energy"] / two_static["friction_energy"]
     two_text = [
-        f"With the two-mass gear (vertical_load = \"tire\": an unsprung mass between strut "
+        f'With the two-mass gear (vertical_load = "tire": an unsprung mass between strut '
         "and tires, the tire starting unloaded) the static wheel's drag peaks at "
         f"{two_static['peak_drag'] / 1e3:.0f} kN at {two_static['peak_drag_time']:.3f} s, "
         f"{two_ratio:.0%} of the vertical load then, against {static['peak_drag'] / 1e3:.0f} kN "
         f"at {static['peak_drag_time']:.3f} s under eq. 2; the tire's load climbs to its peak "
         f"of {two_static['peak_load'] / 1e3:.0f} kN (eq. 2: {static['peak_load'] / 1e3:.0f} kN) "
         f"and the wheel spins up in {two_static['spinup_time']:.3f} s "
-        f"(eq. 2: {static['spinup_time']:.3f} s).",
+        f"(eq. 2: {static['spinup_time']:.3f} s). Its peak drag is "
+        f"{two_static['peak_drag'] / two_static['peak_load']:.0%} of the largest vertical "
+        f"reaction (25.479(d)(1): at least {CFR_DRAG_RATIO:.0%}).",
         f"The pre-spun wheel's drag peaks at {two_prespun['peak_drag'] / 1e3:.1f} kN; pre-spun "
         f"to static, Archard's V_N gives {two_archard:.2%} and the friction energy "
-        f"{two_heat:.2%}.",
+        f"{two_heat:.2%}: {_agreement(two_archard, two_heat)}",
     ]
     return [
         "## Spin-up loads and energy",
@@ -268,6 +265,15 @@ def _loads_section(runs, best):
         " ".join(two_text),
         "",
     ]
+
+
+def _agreement(archard, heat):
+    """Whether Archard's and the energy measure agree on a pre-spun to static ratio."""
+    if abs(heat / archard - 1) < 0.1:
+        return "the two wear measures agree within a tenth."
+    return (
+        f"the two wear measures differ by a factor {max(heat, archard) / min(heat, archard):.2f}."
+    )
 
 
 def _check_switches(cases, default, best):
