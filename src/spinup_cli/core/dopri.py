@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from ._jit import inline, jit
+from ._jit import inline, jit, overload
 from .lanes import lane_model
 from .rhs import (
     FRICTION_ENERGY,
@@ -30,6 +30,7 @@ from .rhs import (
     friction_power,
     rates,
     state_rows,
+    two_mass,
 )
 from .types import (
     HISTORY_COLUMNS,
@@ -39,6 +40,7 @@ from .types import (
     STATUS_MIN_STEP,
     STATUS_NONFINITE,
     STATUS_OK,
+    TwoMassModel,
 )
 
 # Dormand & Prince (1980), the tableau of scipy's RK45 (its nodes c_s are not
@@ -170,13 +172,27 @@ def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
             obs[OBS_MU, lane] = mu
 
 
-@inline
 def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
-    """:func:`evaluate_rows` with the rows of model ``p`` (:func:`~.rhs.state_rows`)."""
-    if state_rows(p) == STATE_SIZE:
-        evaluate_rows(S, speeds, p, out, observed, obs, first, stop, True)
-    else:
-        evaluate_rows(S, speeds, p, out, observed, obs, first, stop, False)
+    """:func:`evaluate_rows` for model ``p``: with its unsprung rows or without.
+
+    Compiled once per model type and ``observed`` (a literal where it is
+    called), with both as constants: choosing between two inlined copies
+    instead doubled what numba compiles, at every one of its call sites.
+    """
+    evaluate_rows(S, speeds, p, out, observed, obs, first, stop, two_mass(p))
+
+
+@overload(evaluate_lanes, prefer_literal=True)
+def _evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
+    unsprung = p.instance_class is TwoMassModel
+    seen = getattr(observed, "literal_value", None)
+    if seen is None:
+        return None  # only called with a literal
+
+    def evaluate(S, speeds, p, out, observed, obs, first, stop):
+        evaluate_rows(S, speeds, p, out, seen, obs, first, stop, unsprung)
+
+    return evaluate
 
 
 @inline
@@ -502,14 +518,31 @@ def dense_state(Y, K, lane, h, theta, out):
         out[i, lane] = Y[i, lane] + h * acc
 
 
-@inline
 def contact_in(S, lane, speed, p):
-    """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths)."""
-    z, zdot, omega, bristle = S[0, lane], S[1, lane], S[2, lane], S[3, lane]
-    if state_rows(p) == STATE_SIZE:
+    """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths).
+
+    Compiled once per model type, as :func:`evaluate_lanes` is.
+    """
+    if two_mass(p):
         zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
-        return contact(z, zdot, omega, bristle, zu, zudot, speed, p, True)
-    return contact(z, zdot, omega, bristle, 0.0, 0.0, speed, p, False)
+        return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True)
+    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], 0.0, 0.0, speed, p, False)
+
+
+@overload(contact_in)
+def _contact_in(S, lane, speed, p):
+    if p.instance_class is TwoMassModel:
+
+        def with_unsprung(S, lane, speed, p):
+            zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
+            return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True)
+
+        return with_unsprung
+
+    def without(S, lane, speed, p):
+        return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], 0.0, 0.0, speed, p, False)
+
+    return without
 
 
 @inline
@@ -570,9 +603,9 @@ def record_row(history, row, t, Y, speed, p):
         grown[: history.shape[0]] = history
         history = grown
     strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p)
-    two_mass = state_rows(p) == STATE_SIZE
-    zu = Y[UNSPRUNG, 0] if two_mass else 0.0
-    zudot = Y[UNSPRUNG_RATE, 0] if two_mass else 0.0
+    unsprung = state_rows(p) == STATE_SIZE
+    zu = Y[UNSPRUNG, 0] if unsprung else 0.0
+    zudot = Y[UNSPRUNG_RATE, 0] if unsprung else 0.0
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
