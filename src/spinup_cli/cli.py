@@ -161,10 +161,11 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
     if output is not None:
         output = _writable_target(output, "--output", (".parquet", ".csv"))
     from .landing import landing_kernel_cached, run_landing
+    from .parameters import landing_model
 
     try:
         with _interruptible():
-            if not landing_kernel_cached():
+            if not landing_kernel_cached(landing_model(config)):
                 _say("compiling the one-landing kernel for this machine, once (10-30 s)")
             result = run_landing(config, slip, speed, sink, history=output is not None)
     except KeyboardInterrupt:

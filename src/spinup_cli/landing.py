@@ -370,12 +370,13 @@ class LandingResult:
     derived: dict  # parameters.derived_values of the config
 
 
-def landing_kernel_cached():
-    """Whether the one-landing kernel is in numba's cache (loading compiles nothing)."""
+def landing_kernel_cached(model=None):
+    """Whether the one-landing kernel (of ``model``'s kind) is in numba's cache
+    (loading compiles nothing)."""
     from .core._jit import is_cached
-    from .core.dopri import integrate_landing
+    from .core.dopri import integrate_landing, landing_kernel
 
-    return is_cached(integrate_landing)
+    return is_cached(integrate_landing if model is None else landing_kernel(model))
 
 
 def run_landing(
@@ -389,7 +390,7 @@ def run_landing(
     next step (KeyboardInterrupt), however long the landing.
     """
     from .config import as_config
-    from .core.dopri import integrate_landing  # compiled on first use
+    from .core.dopri import landing_kernel  # compiled on first use
 
     config = as_config(config)
     abort = abort or AbortFlag()
@@ -411,6 +412,7 @@ def run_landing(
     # Compiled (or loaded) here, where Ctrl-C reaches the compiler: a landing
     # of no duration has the same types and takes no step.
     nothing = problem.solver._replace(duration=0.0)
+    integrate_landing = landing_kernel(problem.model)
     integrate_landing(problem.model, nothing, *arguments[2:], False, abort.array)
     stats, counts, rows, state = call_interruptibly(
         integrate_landing, abort, *arguments, history, abort.array

@@ -119,7 +119,7 @@ def batch_kernel(model=None):
     fields = varying(model)
     with _CHOOSING:
         if fields not in _KERNEL:
-            _KERNEL[fields] = _prebuilt(fields, model) or _jitted()
+            _KERNEL[fields] = _prebuilt(fields, model) or _jitted(model)
     return _KERNEL[fields]
 
 
@@ -138,15 +138,17 @@ def kernel_ready(model=None):
 
 def _jit_cached(model=None):
     from ._jit import is_cached
-    from .batch import integrate_points
+    from .batch import integrate_points, points_kernel
 
-    return is_cached(integrate_points, None if model is None else (model,))
+    if model is None:
+        return is_cached(integrate_points)
+    return is_cached(points_kernel(model), (model,))
 
 
-def _jitted():
-    from .batch import integrate_points
+def _jitted(model=None):
+    from .batch import integrate_points, points_kernel
 
-    return integrate_points
+    return integrate_points if model is None else points_kernel(model)
 
 
 def _prebuilt(fields=(), model=None):
@@ -202,19 +204,20 @@ def _build(path, name=MODULE, model=None):
         warnings.simplefilter("ignore")  # pycc's pending-deprecation notice
         from numba.pycc import CC
 
-    from .batch import integrate_points
+    from .batch import points_kernel
     from .types import LandingModel, SolverSettings
+
+    model = LandingModel(*[0.0] * 17, 0, 0, 0) if model is None else model
+    kernel = points_kernel(model)
 
     def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort):
         # A call into the cached kernel, which keeps its own options
         # (error_model="numpy", see _jit.py); its code is linked in.
-        integrate_points(
-            p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort
-        )
+        kernel(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort)
 
     # Arguments of the types landing.solve_points passes, one solver setting.
     arguments = (
-        LandingModel(*[0.0] * 17, 0, 0, 0) if model is None else model,
+        model,
         (SolverSettings(0, *[0.0] * 6, 0),),
         np.zeros(1, dtype=np.int64),  # solver_of
         *[np.zeros(1)] * 3,  # speeds, sinks, omega0s

@@ -49,7 +49,7 @@ from .dopri import (
     tally,
 )
 from .lanes import lane_storage, store_lane
-from .rhs import FRICTION_ENERGY, OMEGA, WEAR, state_rows
+from .rhs import FRICTION_ENERGY, OMEGA, STATE_SIZE, UNSPRUNG, WEAR, two_mass
 from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
 
@@ -124,11 +124,13 @@ def take_plain_steps(
     return others
 
 
-@jit
-def integrate_points(
-    p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort
+@inline
+def land_points(
+    p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, unsprung
 ):
-    """Integrate landings ``k = 0..n-1`` in batches of ``width`` lanes.
+    """Integrate landings ``k = 0..n-1`` in batches of ``width`` lanes: :func:`integrate_points`.
+
+    unsprung: a literal, whether ``p`` is a two-mass model (its own kernel).
 
     p: a :class:`~.types.LandingModel`; a float field may be an array of n
     values, one per landing (:mod:`.lanes`).
@@ -146,7 +148,7 @@ def integrate_points(
     lanes = max(1, min(width, n))
     # The rows the model integrates only: two more for every model would
     # take the stages of 64 lanes out of a 32 KiB L1 cache.
-    rows = state_rows(p)
+    rows = STATE_SIZE if unsprung else UNSPRUNG
     Y = np.zeros((rows, lanes))
     Y_new = np.zeros((rows, lanes))
     S = np.zeros((rows, lanes))
@@ -208,6 +210,7 @@ def integrate_points(
                         stats,
                         counts,
                         S,
+                        unsprung,
                     )
                     queued += 1
                     active += 1
@@ -218,8 +221,8 @@ def integrate_points(
             ends = t[lane] + h[lane] >= lane_duration[lane]
             last[lane] = ends
             h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
-        attempt_lanes(Y, Y_new, K, h, lane_speed, P, S, obs)
-        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check, P)
+        attempt_lanes(Y, Y_new, K, h, lane_speed, P, S, obs, unsprung)
+        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check, unsprung)
         if not take_plain_steps(
             Y,
             Y_new,
@@ -284,3 +287,29 @@ def integrate_points(
                 int_out[k, 2] = counts[STATUS, lane]
                 point[lane] = -1
                 active -= 1
+
+
+# One compiled kernel per kind of model, as dopri.integrate_landing.
+@jit
+def integrate_points(
+    p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort
+):
+    """:func:`land_points` for a one-mass model (a :class:`~.types.LandingModel`)."""
+    land_points(
+        p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, False
+    )
+
+
+@jit
+def integrate_points_two_mass(
+    p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort
+):
+    """:func:`land_points` for the two-mass gear (a :class:`~.types.TwoMassModel`)."""
+    land_points(
+        p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, True
+    )
+
+
+def points_kernel(p):
+    """The batched kernel for model ``p``, called as :func:`land_points` without ``unsprung``."""
+    return integrate_points_two_mass if two_mass(p) else integrate_points

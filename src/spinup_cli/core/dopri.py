@@ -133,7 +133,7 @@ OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2
 
 
 @inline
-def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
+def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
     """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too if ``observed``.
 
     The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
@@ -141,7 +141,7 @@ def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
     that are idle compute on stale values, which is cheaper than asking.
     ``observed``, a literal, is true where the observables are read: at
     touchdown and at the end of a step (FSAL); ``unsprung``, a literal, where
-    the state has the unsprung mass's rows.
+    the state has the unsprung mass's rows (the two-mass kernels).
     """
     for lane in range(first, stop):
         zu = S[UNSPRUNG, lane] if unsprung else 0.0
@@ -172,29 +172,6 @@ def evaluate_rows(S, speeds, p, out, observed, obs, first, stop, unsprung):
             obs[OBS_MU, lane] = mu
 
 
-def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
-    """:func:`evaluate_rows` for model ``p``: with its unsprung rows or without.
-
-    Compiled once per model type and ``observed`` (a literal where it is
-    called), with both as constants: choosing between two inlined copies
-    instead doubled what numba compiles, at every one of its call sites.
-    """
-    evaluate_rows(S, speeds, p, out, observed, obs, first, stop, two_mass(p))
-
-
-@overload(evaluate_lanes, prefer_literal=True)
-def _evaluate_lanes(S, speeds, p, out, observed, obs, first, stop):
-    unsprung = p.instance_class is TwoMassModel
-    seen = getattr(observed, "literal_value", None)
-    if seen is None:
-        return None  # only called with a literal
-
-    def evaluate(S, speeds, p, out, observed, obs, first, stop):
-        evaluate_rows(S, speeds, p, out, seen, obs, first, stop, unsprung)
-
-    return evaluate
-
-
 @inline
 def stage_lanes(Y, K, h, stage, first, stop, out):
     """``out = Y + h Σ_j a_sj K_j`` in rows ``first:stop`` of every lane: stage ``stage``'s state.
@@ -220,36 +197,36 @@ def stage_inputs(Y, K, h, stage, rows, S):
 
 
 @inline
-def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs):
+def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs, unsprung):
     """Stages 2-7 of one step for every lane, ``K[0]`` known; ``Y_new`` the result.
 
     Written out so that each stage number is a constant where it is used.
     Stages 2-6 form only the rows the right-hand side reads.
     """
     lanes = Y.shape[1]
-    rows = state_rows(p)
+    rows = STATE_SIZE if unsprung else UNSPRUNG
     stage_inputs(Y, K, h, 1, rows, S)
-    evaluate_lanes(S, speeds, p, K[1], False, obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[1], False, obs, 0, lanes, unsprung)
     stage_inputs(Y, K, h, 2, rows, S)
-    evaluate_lanes(S, speeds, p, K[2], False, obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[2], False, obs, 0, lanes, unsprung)
     stage_inputs(Y, K, h, 3, rows, S)
-    evaluate_lanes(S, speeds, p, K[3], False, obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[3], False, obs, 0, lanes, unsprung)
     stage_inputs(Y, K, h, 4, rows, S)
-    evaluate_lanes(S, speeds, p, K[4], False, obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[4], False, obs, 0, lanes, unsprung)
     stage_inputs(Y, K, h, 5, rows, S)
-    evaluate_lanes(S, speeds, p, K[5], False, obs, 0, lanes)
+    evaluate_lanes(S, speeds, p, K[5], False, obs, 0, lanes, unsprung)
     stage_lanes(Y, K, h, SOLUTION, 0, rows, Y_new)
-    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], True, obs, 0, lanes)
+    evaluate_lanes(Y_new, speeds, p, K[SOLUTION], True, obs, 0, lanes, unsprung)
 
 
 @inline
-def initial_step(Y, K, lane, speeds, p, s, S, obs):
+def initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung):
     """First step of the adaptive method (Hairer et al., II.4; scipy's choice).
 
     Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch. Norms over the rows
     the error estimate weighs (:func:`error_norms`).
     """
-    rows = state_rows(p)
+    rows = STATE_SIZE if unsprung else UNSPRUNG
     d0 = 0.0
     d1 = 0.0
     for i in range(rows):
@@ -263,7 +240,7 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs):
     h0 = min(h0, s.duration)
     for i in range(rows):
         S[i, lane] = Y[i, lane] + h0 * K[0, i, lane]
-    evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1)
+    evaluate_lanes(S, speeds, p, K[1], False, obs, lane, lane + 1, unsprung)
     d2 = 0.0
     for i in range(rows):
         if i != FRICTION_ENERGY:
@@ -385,15 +362,15 @@ def last_node(obs, lane, stats):
 
 
 @inline
-def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
+def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, unsprung):
     """Set up a landing at touchdown in ``lane``, at ``speeds[lane]``; return its first step [s]."""
     for i in range(Y.shape[0]):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    if state_rows(p) == STATE_SIZE:
+    if unsprung:
         Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
-    evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1)
+    evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1, unsprung)
     last_node(obs, lane, stats)
     for which in range(PEAKED):
         stats[PEAK_LOAD + which, lane] = stats[LAST_LOAD + which, lane]
@@ -404,7 +381,7 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S):
     counts[STATUS, lane] = STATUS_OK
     if s.method == METHOD_FIXED:
         return s.step
-    h = initial_step(Y, K, lane, speeds, p, s, S, obs)
+    h = initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung)
     return min(max(h, s.min_step), s.max_step)
 
 
@@ -437,9 +414,9 @@ def error_rows(Y, Y_new, K, h, atol, rtol, err, check, rows):
 
 
 @inline
-def error_norms(Y, Y_new, K, h, atol, rtol, err, check, p):
-    """:func:`error_rows` over the rows model ``p`` integrates, their count a literal."""
-    if state_rows(p) == STATE_SIZE:
+def error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung):
+    """:func:`error_rows` over the rows of the state, with or without the unsprung ones."""
+    if unsprung:
         error_rows(Y, Y_new, K, h, atol, rtol, err, check, STATE_SIZE)
     else:
         error_rows(Y, Y_new, K, h, atol, rtol, err, check, UNSPRUNG)
@@ -624,10 +601,11 @@ def record_row(history, row, t, Y, speed, p):
     return history
 
 
-@jit
-def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
-    """Integrate one landing from touchdown to ``s.duration``.
+@inline
+def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
+    """Integrate one landing from touchdown to ``s.duration``: :func:`integrate_landing`.
 
+    unsprung: a literal, whether ``p`` is a two-mass model (its own kernel).
     p: :class:`~.types.LandingModel`; s: :class:`~.types.SolverSettings`;
     speed v [m/s]; sink_rate ż(0) [m/s]; omega0 ω(0) [rad/s]; record: keep the
     time history of the accepted steps; abort: a one-element int64 array that
@@ -641,11 +619,11 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
     the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
     """
-    rows = state_rows(p)
-    Y = np.empty((rows, 1))
-    Y_new = np.empty((rows, 1))
-    S = np.empty((rows, 1))
-    K = np.empty((7, rows, 1))
+    size = STATE_SIZE if unsprung else UNSPRUNG
+    Y = np.empty((size, 1))
+    Y_new = np.empty((size, 1))
+    S = np.empty((size, 1))
+    K = np.empty((7, size, 1))
     obs = np.empty((3, 1))
     h = np.empty(1)
     speeds = np.full(1, speed)
@@ -659,7 +637,7 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0
 
-    h[0] = begin(Y, K, obs, 0, speeds, sink_rate, omega0, p, s, stats, counts, S)
+    h[0] = begin(Y, K, obs, 0, speeds, sink_rate, omega0, p, s, stats, counts, S, unsprung)
     t = 0.0
     if record:
         history = record_row(history, rows, t, Y, speed, p)
@@ -671,8 +649,8 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
         last = t + h[0] >= s.duration
         if last:
             h[0] = s.duration - t
-        attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs)
-        error_norms(Y, Y_new, K, h, atol, rtol, err, check, p)
+        attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs, unsprung)
+        error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung)
         outcome, h_next, rejected, status = control(
             err[0], math.isfinite(check[0]), h[0], retried, s
         )
@@ -695,3 +673,24 @@ def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
             counts[STATUS, 0] = STATUS_MAX_STEPS
             break
     return stats[:REPORTED, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
+
+
+# One compiled kernel per kind of model, the choice a literal inside: numba
+# prunes what the other kind needs before it compiles (a branch left in, even
+# on a constant, cost the one-mass kernel 14 %; both copies compiled, twice
+# the compile time).
+@jit
+def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
+    """:func:`land` for a one-mass model (a :class:`~.types.LandingModel`)."""
+    return land(p, s, speed, sink_rate, omega0, record, abort, False)
+
+
+@jit
+def integrate_landing_two_mass(p, s, speed, sink_rate, omega0, record, abort):
+    """:func:`land` for the two-mass gear (a :class:`~.types.TwoMassModel`)."""
+    return land(p, s, speed, sink_rate, omega0, record, abort, True)
+
+
+def landing_kernel(p):
+    """The one-landing kernel for model ``p``, called as :func:`land` without ``unsprung``."""
+    return integrate_landing_two_mass if two_mass(p) else integrate_landing
