@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from spinup_cli.config import parse_config
-from spinup_cli.core.batch import integrate_points
-from spinup_cli.core.dopri import integrate_landing
+from spinup_cli.core.batch import points_kernel
+from spinup_cli.core.dopri import landing_kernel
 from spinup_cli.core.types import (
     STATUS_FIXED_STEP_ERROR,
     STATUS_MAX_STEPS,
@@ -46,7 +46,7 @@ ALL_STATUSES = {
 
 def single(p, s, speed, sink, omega0):
     """One landing by the one-landing kernel, its results in the batched kernel's order."""
-    stats, counts, _, state = integrate_landing(p, s, speed, sink, omega0, False, NO_ABORT)
+    stats, counts, _, state = landing_kernel(p)(p, s, speed, sink, omega0, False, NO_ABORT)
     spin, peaks = stats[3], (stats[0], stats[1], stats[2], stats[4])
     return np.array([state[4], spin, *peaks, state[5], state[2]]), counts
 
@@ -65,7 +65,7 @@ def mixed_batch(n, seed, width, model='[model]\nfriction_limit = "none"\n'):
     omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
     real = np.empty((n, len(REAL_OUTPUTS)))
     ints = np.empty((n, 3), dtype=np.int64)
-    integrate_points(p, solvers, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
+    points_kernel(p)(p, solvers, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return p, solvers, which, speeds, sinks, omega0s, real, ints
 
 

@@ -29,7 +29,6 @@ from .rhs import (
     contact,
     friction_power,
     rates,
-    state_rows,
     two_mass,
 )
 from .types import (
@@ -512,7 +511,9 @@ def _contact_in(S, lane, speed, p):
 
         def with_unsprung(S, lane, speed, p):
             zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
-            return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True)
+            return contact(
+                S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True
+            )
 
         return with_unsprung
 
@@ -573,14 +574,13 @@ def accept(Y, Y_new, K, obs, lane, stats, counts):
 
 
 @inline
-def record_row(history, row, t, Y, speed, p):
+def record_row(history, row, t, Y, speed, p, unsprung):
     """Write the observables of lane 0 at time ``t``; grows by doubling."""
     if row >= history.shape[0]:
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
     strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p)
-    unsprung = state_rows(p) == STATE_SIZE
     zu = Y[UNSPRUNG, 0] if unsprung else 0.0
     zudot = Y[UNSPRUNG_RATE, 0] if unsprung else 0.0
     history[row, 0] = t
@@ -640,7 +640,7 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     h[0] = begin(Y, K, obs, 0, speeds, sink_rate, omega0, p, s, stats, counts, S, unsprung)
     t = 0.0
     if record:
-        history = record_row(history, rows, t, Y, speed, p)
+        history = record_row(history, rows, t, Y, speed, p, unsprung)
         rows += 1
     retried = False
     while t < s.duration:
@@ -666,7 +666,7 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
             t = s.duration if last else t + h[0]
             accept(Y, Y_new, K, obs, 0, stats, counts)
             if record:
-                history = record_row(history, rows, t, Y, speed, p)
+                history = record_row(history, rows, t, Y, speed, p, unsprung)
                 rows += 1
         h[0] = h_next
         if t < s.duration and out_of_steps(counts[STEPS, 0], counts[REJECTED, 0], s.max_steps):

@@ -6,8 +6,8 @@ V_N [N s], friction energy E_f = ∫ F_x v_r dt [J], and, for vertical_load =
 "tire" only, the unsprung mass's displacement z_u [m] and rate ż_u [m/s].
 
 The two unsprung rows come last so that the other models integrate the rows
-they always had, in the same order, to the same bits: their loops stop at
-:func:`state_rows`.
+they always had, in the same order, to the same bits: their kernels have six
+rows (UNSPRUNG).
 """
 
 from ..physics import energy, friction, gear, tire, wear, wheel
@@ -45,26 +45,16 @@ def two_mass(p):
     return isinstance(p, TwoMassModel)
 
 
-def state_rows(p):
-    """How many rows of the state model ``p`` integrates: 8 with the unsprung mass, else 6.
-
-    Compiled, a constant of p's type. The kernels choose by it, outside their
-    loops over lanes, and pass the choice on as a literal (``unsprung``): a
-    branch on it inside those loops, even on a constant, left the one-mass
-    kernels 14 % slower, and a call chosen by type there 5 % (make bench).
-    """
-    return STATE_SIZE if two_mass(p) else UNSPRUNG
-
-
 def unsprung_mass(p):
-    """m_u [kg] of a two-mass model; 1.0, never used, for any other (both compile)."""
+    """m_u [kg] of a two-mass model; 1.0, never used, for any other.
+
+    The kernels are compiled per kind of model (dopri.integrate_landing and
+    integrate_landing_two_mass, batch likewise), the kind a literal,
+    ``unsprung``, passed down to where it matters: numba drops what the other
+    kind needs. A branch on a value computed from the model's type left the
+    one-mass kernel 14 % slower. Both kinds type-check this accessor.
+    """
     return p.unsprung_mass if two_mass(p) else 1.0
-
-
-@overload(state_rows, inline="always")
-def _state_rows(p):
-    rows = STATE_SIZE if p.instance_class is TwoMassModel else UNSPRUNG
-    return lambda p: rows
 
 
 @overload(unsprung_mass, inline="always")
@@ -110,7 +100,7 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     [N, N, m, m/s, -, m/s, -, m/s^2]; p is a :class:`~.types.LandingModel` or
     :class:`~.types.TwoMassModel`. zu, zudot: the unsprung mass's
     displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise);
-    unsprung: a literal, whether ``p`` has them (:func:`state_rows`).
+    unsprung: a literal, whether ``p`` has them (a two-mass kernel).
     """
     strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
