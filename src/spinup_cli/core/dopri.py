@@ -675,10 +675,10 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     return stats[:REPORTED, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
 
 
-# One compiled kernel per kind of model, the choice a literal inside: numba
-# prunes what the other kind needs before it compiles (a branch left in, even
-# on a constant, cost the one-mass kernel 14 %; both copies compiled, twice
-# the compile time).
+# One compiled kernel per kind of model, the kind a literal inside, so that
+# the loops over lanes branch on nothing (a branch on a value computed from
+# the model's type cost the one-mass kernel 14 %; choosing between two
+# inlined copies, 1.5 times the compile time of this).
 @jit
 def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     """:func:`land` for a one-mass model (a :class:`~.types.LandingModel`)."""

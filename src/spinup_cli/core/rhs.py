@@ -50,9 +50,10 @@ def unsprung_mass(p):
 
     The kernels are compiled per kind of model (dopri.integrate_landing and
     integrate_landing_two_mass, batch likewise), the kind a literal,
-    ``unsprung``, passed down to where it matters: numba drops what the other
-    kind needs. A branch on a value computed from the model's type left the
-    one-mass kernel 14 % slower. Both kinds type-check this accessor.
+    ``unsprung``, passed down to where it matters, so that the loops over
+    lanes carry no branch on it (one on a value computed from the model's
+    type left the one-mass kernel 14 % slower). Both kinds' code is typed
+    for either kind of model, hence this accessor.
     """
     return p.unsprung_mass if two_mass(p) else 1.0
 
