@@ -166,7 +166,7 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
     try:
         with _interruptible():
             if not landing_kernel_cached(landing_model(config)):
-                _say("compiling the one-landing kernel for this machine, once (up to 2 min)")
+                _say("compiling the one-landing kernel for this machine, once (15-60 s)")
             result = run_landing(config, slip, speed, sink, history=output is not None)
     except KeyboardInterrupt:
         _say("interrupted; nothing was written")

@@ -49,7 +49,7 @@ from .dopri import (
     tally,
 )
 from .lanes import lane_storage, store_lane
-from .rhs import FRICTION_ENERGY, OMEGA, STATE_SIZE, UNSPRUNG, WEAR, two_mass
+from .rhs import FRICTION_ENERGY, OMEGA, ONE_MASS, TWO_MASS, WEAR, state_rows, two_mass
 from .types import METHOD_FIXED, STATUS_MAX_STEPS
 
 
@@ -124,13 +124,14 @@ def take_plain_steps(
     return others
 
 
-@inline
+@jit
 def land_points(
     p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, unsprung
 ):
     """Integrate landings ``k = 0..n-1`` in batches of ``width`` lanes: :func:`integrate_points`.
 
-    unsprung: a literal, whether ``p`` is a two-mass model (its own kernel).
+    unsprung: the kind of model ``p`` is (rhs.ONE_MASS or TWO_MASS), passed
+    as a constant by the kernel of that kind.
 
     p: a :class:`~.types.LandingModel`; a float field may be an array of n
     values, one per landing (:mod:`.lanes`).
@@ -148,7 +149,7 @@ def land_points(
     lanes = max(1, min(width, n))
     # The rows the model integrates only: two more for every model would
     # take the stages of 64 lanes out of a 32 KiB L1 cache.
-    rows = STATE_SIZE if unsprung else UNSPRUNG
+    rows = state_rows(unsprung)
     Y = np.zeros((rows, lanes))
     Y_new = np.zeros((rows, lanes))
     S = np.zeros((rows, lanes))
@@ -259,10 +260,22 @@ def land_points(
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
-                        record_spinup(Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S)
+                        record_spinup(
+                            Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S, unsprung
+                        )
                     if peak_step(obs, lane, stats):
                         record_peaks(
-                            Y, K, obs, lane, t[lane], h[lane], lane_speed[lane], P, stats, S
+                            Y,
+                            K,
+                            obs,
+                            lane,
+                            t[lane],
+                            h[lane],
+                            lane_speed[lane],
+                            P,
+                            stats,
+                            S,
+                            unsprung,
                         )
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
                     accept(Y, Y_new, K, obs, lane, stats, counts)
@@ -296,7 +309,17 @@ def integrate_points(
 ):
     """:func:`land_points` for a one-mass model (a :class:`~.types.LandingModel`)."""
     land_points(
-        p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, False
+        p,
+        solvers,
+        solver_of,
+        speeds,
+        sink_rates,
+        omega0s,
+        real_out,
+        int_out,
+        width,
+        abort,
+        ONE_MASS,
     )
 
 
@@ -306,7 +329,17 @@ def integrate_points_two_mass(
 ):
     """:func:`land_points` for the two-mass gear (a :class:`~.types.TwoMassModel`)."""
     land_points(
-        p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, True
+        p,
+        solvers,
+        solver_of,
+        speeds,
+        sink_rates,
+        omega0s,
+        real_out,
+        int_out,
+        width,
+        abort,
+        TWO_MASS,
     )
 
 

@@ -17,18 +17,20 @@ import math
 
 import numpy as np
 
-from ._jit import inline, jit, overload
+from ._jit import inline, jit
 from .lanes import lane_model
 from .rhs import (
     FRICTION_ENERGY,
+    ONE_MASS,
     RHS_INPUTS,
-    STATE_SIZE,
+    TWO_MASS,
     UNSPRUNG,
     UNSPRUNG_RATE,
     WEAR,
     contact,
     friction_power,
     rates,
+    state_rows,
     two_mass,
 )
 from .types import (
@@ -39,7 +41,6 @@ from .types import (
     STATUS_MIN_STEP,
     STATUS_NONFINITE,
     STATUS_OK,
-    TwoMassModel,
 )
 
 # Dormand & Prince (1980), the tableau of scipy's RK45 (its nodes c_s are not
@@ -139,12 +140,13 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
     passed per lane, it vectorises and needs no reference counting. Lanes
     that are idle compute on stale values, which is cheaper than asking.
     ``observed``, a literal, is true where the observables are read: at
-    touchdown and at the end of a step (FSAL); ``unsprung``, a literal, where
-    the state has the unsprung mass's rows (the two-mass kernels).
+    touchdown and at the end of a step (FSAL); ``unsprung``, the kind of
+    model (rhs.ONE_MASS or TWO_MASS: whether the state has the unsprung
+    mass's rows).
     """
     for lane in range(first, stop):
-        zu = S[UNSPRUNG, lane] if unsprung else 0.0
-        zudot = S[UNSPRUNG_RATE, lane] if unsprung else 0.0
+        zu = S[UNSPRUNG, lane] if unsprung is not None else 0.0
+        zudot = S[UNSPRUNG_RATE, lane] if unsprung is not None else 0.0
         d0, d1, d2, d3, d4, d5, d6, d7, load, slip, mu = rates(
             S[0, lane],
             S[1, lane],
@@ -162,7 +164,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
         out[3, lane] = d3
         out[4, lane] = d4
         out[5, lane] = d5
-        if unsprung:
+        if unsprung is not None:
             out[UNSPRUNG, lane] = d6
             out[UNSPRUNG_RATE, lane] = d7
         if observed:
@@ -203,7 +205,7 @@ def attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs, unsprung):
     Stages 2-6 form only the rows the right-hand side reads.
     """
     lanes = Y.shape[1]
-    rows = STATE_SIZE if unsprung else UNSPRUNG
+    rows = state_rows(unsprung)
     stage_inputs(Y, K, h, 1, rows, S)
     evaluate_lanes(S, speeds, p, K[1], False, obs, 0, lanes, unsprung)
     stage_inputs(Y, K, h, 2, rows, S)
@@ -225,7 +227,7 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung):
     Uses ``S[:, lane]`` and ``K[1, :, lane]`` as scratch. Norms over the rows
     the error estimate weighs (:func:`error_norms`).
     """
-    rows = STATE_SIZE if unsprung else UNSPRUNG
+    rows = state_rows(unsprung)
     d0 = 0.0
     d1 = 0.0
     for i in range(rows):
@@ -285,16 +287,16 @@ def peak_step(obs, lane, stats):
 
 
 @inline
-def dense_peak_value(Y, K, lane, h, theta, speed, p, S, which):
+def dense_peak_value(Y, K, lane, h, theta, speed, p, S, which, unsprung):
     """Peak quantity ``which`` (0 load, 1 friction, 2 drag) at ``t + θh`` on the dense output."""
     dense_state(Y, K, lane, h, theta, S)
     q = lane_model(p, lane)
-    patch = contact_in(S, lane, speed, q)
+    patch = contact_in(S, lane, speed, q, unsprung)
     return peak_values(patch[1], patch[6])[which]
 
 
 @inline
-def locate_peak(Y, K, lane, h, speed, p, S, which):
+def locate_peak(Y, K, lane, h, speed, p, S, which, unsprung):
     """``(θ, value)`` of quantity ``which``'s largest value in the lane's step, θ in [0, 1].
 
     Golden-section search on the dense output (a peak of a step is one
@@ -304,22 +306,22 @@ def locate_peak(Y, K, lane, h, speed, p, S, which):
     lo, hi = 0.0, 1.0
     x1 = hi - GOLDEN * (hi - lo)
     x2 = lo + GOLDEN * (hi - lo)
-    f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which)
-    f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which)
+    f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which, unsprung)
+    f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which, unsprung)
     for _ in range(PEAK_ITERATIONS):
         if f1 < f2:
             lo, x1, f1 = x1, x2, f2
             x2 = lo + GOLDEN * (hi - lo)
-            f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which)
+            f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which, unsprung)
         else:
             hi, x2, f2 = x2, x1, f1
             x1 = hi - GOLDEN * (hi - lo)
-            f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which)
+            f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which, unsprung)
     return (x1, f1) if f1 >= f2 else (x2, f2)
 
 
-@inline
-def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S):
+@jit
+def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S, unsprung):
     """Fold the lane's step into its peaks, located on the dense output (before :func:`accept`).
 
     For each quantity whose peak the step may hold (:func:`holds_peak`): a
@@ -337,10 +339,10 @@ def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S):
             continue
         theta, value = 1.0, after
         climbing = after > before and (
-            dense_peak_value(Y, K, lane, h, 1.0 - CLIMB_TEST, speed, p, S, which) <= after
+            dense_peak_value(Y, K, lane, h, 1.0 - CLIMB_TEST, speed, p, S, which, unsprung) <= after
         )
         if not climbing:
-            inside, found = locate_peak(Y, K, lane, h, speed, p, S, which)
+            inside, found = locate_peak(Y, K, lane, h, speed, p, S, which, unsprung)
             if found > value:
                 theta, value = inside, found
             if before > value:
@@ -360,14 +362,14 @@ def last_node(obs, lane, stats):
     stats[LAST_DRAG, lane] = drag
 
 
-@inline
+@jit
 def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, unsprung):
     """Set up a landing at touchdown in ``lane``, at ``speeds[lane]``; return its first step [s]."""
     for i in range(Y.shape[0]):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
     Y[2, lane] = omega0
-    if unsprung:
+    if unsprung is not None:
         Y[UNSPRUNG_RATE, lane] = sink_rate  # the unsprung mass lands with the aircraft
     evaluate_lanes(Y, speeds, p, K[0], True, obs, lane, lane + 1, unsprung)
     last_node(obs, lane, stats)
@@ -385,15 +387,16 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, un
 
 
 @inline
-def error_rows(Y, Y_new, K, h, atol, rtol, err, check, rows):
+def error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung):
     """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
 
     ``check[lane]`` sums the new state and its derivative: it is finite only if
-    all of them are (NaN and inf propagate). The error weighs the state's
-    ``rows`` rows but the friction energy E_f (rhs.py). One loop over lanes,
-    the rows (a literal) and stages unrolled inside it, the zero weight of
-    K_2 skipped.
+    all of them are (NaN and inf propagate). The error weighs the rows the
+    model integrates (:func:`~.rhs.state_rows`) but the friction energy E_f
+    (rhs.py). One loop over lanes, the rows (a constant) and stages unrolled
+    inside it, the zero weight of K_2 skipped.
     """
+    rows = state_rows(unsprung)
     for lane in range(Y.shape[1]):
         total = 0.0
         sum_sq = 0.0
@@ -410,15 +413,6 @@ def error_rows(Y, Y_new, K, h, atol, rtol, err, check, rows):
                 sum_sq += e * e
         check[lane] = total
         err[lane] = math.sqrt(sum_sq / (rows - 1))
-
-
-@inline
-def error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung):
-    """:func:`error_rows` over the rows of the state, with or without the unsprung ones."""
-    if unsprung:
-        error_rows(Y, Y_new, K, h, atol, rtol, err, check, STATE_SIZE)
-    else:
-        error_rows(Y, Y_new, K, h, atol, rtol, err, check, UNSPRUNG)
 
 
 @inline
@@ -494,37 +488,20 @@ def dense_state(Y, K, lane, h, theta, out):
         out[i, lane] = Y[i, lane] + h * acc
 
 
-def contact_in(S, lane, speed, p):
-    """:func:`~.rhs.contact` of the state ``S[:, lane]`` (off the vectorised paths).
+@jit
+def contact_in(S, lane, speed, p, unsprung):
+    """:func:`~.rhs.contact` of the state ``S[:, lane]``, for a model of kind ``unsprung``.
 
-    Compiled once per model type, as :func:`evaluate_lanes` is.
+    Off the vectorised paths (the peak and spin-up searches, the history):
+    compiled once per kind of model rather than inlined at each.
     """
-    if two_mass(p):
-        zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
-        return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True)
-    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], 0.0, 0.0, speed, p, False)
-
-
-@overload(contact_in)
-def _contact_in(S, lane, speed, p):
-    if p.instance_class is TwoMassModel:
-
-        def with_unsprung(S, lane, speed, p):
-            zu, zudot = S[UNSPRUNG, lane], S[UNSPRUNG_RATE, lane]
-            return contact(
-                S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, True
-            )
-
-        return with_unsprung
-
-    def without(S, lane, speed, p):
-        return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], 0.0, 0.0, speed, p, False)
-
-    return without
+    zu = S[UNSPRUNG, lane] if unsprung is not None else 0.0
+    zudot = S[UNSPRUNG_RATE, lane] if unsprung is not None else 0.0
+    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, unsprung)
 
 
 @inline
-def locate_spinup(Y, K, lane, h, speed, p, S):
+def locate_spinup(Y, K, lane, h, speed, p, S, unsprung):
     """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection).
 
     ``S[:, lane]``, free once the step's stages are done, holds the trial states.
@@ -534,7 +511,7 @@ def locate_spinup(Y, K, lane, h, speed, p, S):
         mid = 0.5 * (lo + hi)
         dense_state(Y, K, lane, h, mid, S)
         q = lane_model(p, lane)
-        if abs(contact_in(S, lane, speed, q)[4]) <= SPINUP_SLIP:
+        if abs(contact_in(S, lane, speed, q, unsprung)[4]) <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid
@@ -551,10 +528,10 @@ def spinup_crossed(spinup_time, slip):
     return np.isnan(spinup_time) & (abs(slip) <= SPINUP_SLIP)
 
 
-@inline
-def record_spinup(Y, K, lane, t, h, speed, p, stats, S):
+@jit
+def record_spinup(Y, K, lane, t, h, speed, p, stats, S, unsprung):
     """Locate the spin-up inside the lane's step, before :func:`accept` moves on."""
-    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, S)
+    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, S, unsprung)
 
 
 @inline
@@ -580,9 +557,9 @@ def record_row(history, row, t, Y, speed, p, unsprung):
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
-    strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p)
-    zu = Y[UNSPRUNG, 0] if unsprung else 0.0
-    zudot = Y[UNSPRUNG_RATE, 0] if unsprung else 0.0
+    strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p, unsprung)
+    zu = Y[UNSPRUNG, 0] if unsprung is not None else 0.0
+    zudot = Y[UNSPRUNG_RATE, 0] if unsprung is not None else 0.0
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
@@ -601,11 +578,12 @@ def record_row(history, row, t, Y, speed, p, unsprung):
     return history
 
 
-@inline
+@jit
 def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     """Integrate one landing from touchdown to ``s.duration``: :func:`integrate_landing`.
 
-    unsprung: a literal, whether ``p`` is a two-mass model (its own kernel).
+    unsprung: the kind of model ``p`` is (rhs.ONE_MASS or TWO_MASS), passed
+    as a constant by the kernel of that kind.
     p: :class:`~.types.LandingModel`; s: :class:`~.types.SolverSettings`;
     speed v [m/s]; sink_rate ż(0) [m/s]; omega0 ω(0) [rad/s]; record: keep the
     time history of the accepted steps; abort: a one-element int64 array that
@@ -619,7 +597,7 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
     the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
     """
-    size = STATE_SIZE if unsprung else UNSPRUNG
+    size = state_rows(unsprung)
     Y = np.empty((size, 1))
     Y_new = np.empty((size, 1))
     S = np.empty((size, 1))
@@ -660,9 +638,9 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
         retried = outcome == REJECT
         if outcome == ACCEPT:
             if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
-                record_spinup(Y, K, 0, t, h[0], speed, p, stats, S)
+                record_spinup(Y, K, 0, t, h[0], speed, p, stats, S, unsprung)
             if peak_step(obs, 0, stats):
-                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, S)
+                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, S, unsprung)
             t = s.duration if last else t + h[0]
             accept(Y, Y_new, K, obs, 0, stats, counts)
             if record:
@@ -675,20 +653,19 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     return stats[:REPORTED, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
 
 
-# One compiled kernel per kind of model, the kind a literal inside, so that
-# the loops over lanes branch on nothing (a branch on a value computed from
-# the model's type cost the one-mass kernel 14 %; choosing between two
-# inlined copies, 1.5 times the compile time of this).
+# One compiled kernel per kind of model: each passes its kind to land as a
+# constant, for which numba compiles land with the other kind's code removed
+# (rhs.ONE_MASS). A caller from Python could not pass the kind so.
 @jit
 def integrate_landing(p, s, speed, sink_rate, omega0, record, abort):
     """:func:`land` for a one-mass model (a :class:`~.types.LandingModel`)."""
-    return land(p, s, speed, sink_rate, omega0, record, abort, False)
+    return land(p, s, speed, sink_rate, omega0, record, abort, ONE_MASS)
 
 
 @jit
 def integrate_landing_two_mass(p, s, speed, sink_rate, omega0, record, abort):
     """:func:`land` for the two-mass gear (a :class:`~.types.TwoMassModel`)."""
-    return land(p, s, speed, sink_rate, omega0, record, abort, True)
+    return land(p, s, speed, sink_rate, omega0, record, abort, TWO_MASS)
 
 
 def landing_kernel(p):

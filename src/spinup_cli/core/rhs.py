@@ -11,7 +11,7 @@ rows (UNSPRUNG).
 """
 
 from ..physics import energy, friction, gear, tire, wear, wheel
-from ._jit import inline, overload
+from ._jit import inline
 from .types import LOAD_GEAR, RADIUS_DYNAMIC, TwoMassModel
 
 Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
@@ -19,7 +19,7 @@ STATE_SIZE = 8
 # Rows 0-3 (and the unsprung rows) are what the right-hand side reads; the wear
 # V_N and the friction energy E_f are no inputs of it.
 RHS_INPUTS = 4
-# The step control weighs every row but E_f (dopri.error_rows). The friction
+# The step control weighs every row but E_f (dopri.error_norms). The friction
 # energy is a quadrature of the state the step control already holds to its
 # tolerances; weighing it too would change every step, and so every other
 # result.
@@ -45,24 +45,22 @@ def two_mass(p):
     return isinstance(p, TwoMassModel)
 
 
-def unsprung_mass(p):
-    """m_u [kg] of a two-mass model; 1.0, never used, for any other.
+# The kind of model a kernel is compiled for, the ``unsprung`` argument that
+# the kernels pass down to where it matters: ONE_MASS (None) or TWO_MASS.
+# Code for the other kind is then removed before numba types it, so that
+# the loops over lanes carry no branch on the kind (one left in them made the
+# one-mass kernel 14 % slower) and a LandingModel never meets the unsprung
+# mass's field. numba removes it only for a test against None (``unsprung is
+# None``) of a constant or of a compiled function's argument: a function
+# compiled on its own (batch.land_points) receives the kind as an argument.
+ONE_MASS = None
+TWO_MASS = True
 
-    The kernels are compiled per kind of model (dopri.integrate_landing and
-    integrate_landing_two_mass, batch likewise), the kind a literal,
-    ``unsprung``, passed down to where it matters, so that the loops over
-    lanes carry no branch on it (one on a value computed from the model's
-    type left the one-mass kernel 14 % slower). Both kinds' code is typed
-    for either kind of model, hence this accessor.
-    """
-    return p.unsprung_mass if two_mass(p) else 1.0
 
-
-@overload(unsprung_mass, inline="always")
-def _unsprung_mass(p):
-    if p.instance_class is TwoMassModel:
-        return lambda p: p.unsprung_mass
-    return lambda p: 1.0
+@inline
+def state_rows(unsprung):
+    """How many rows of the state a model of kind ``unsprung`` integrates."""
+    return STATE_SIZE if unsprung is not None else UNSPRUNG
 
 
 @inline
@@ -72,18 +70,18 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
 
     One-mass gear: ``F_s = c ż + k z``, F_R from eq. 2 (``vertical_load =
     "gear"``) or m g / n (``"static"``), z̈_u = 0. Two-mass gear (``"tire"``,
-    ``unsprung`` true): the strut works between aircraft and unsprung mass,
+    ``unsprung`` TWO_MASS): the strut works between aircraft and unsprung mass,
     whose displacement is the tire's deflection, ``F_s = k (z - z_u) + c (ż -
     ż_u)``, ``F_R = k_t max(z_u, 0)``, ``m_u z̈_u = m_u g + F_s - n F_R``.
     z [m], ż [m/s], z_u [m], ż_u [m/s].
     """
-    if unsprung:
+    if unsprung is not None:
         strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
         load = spring_load(zu, p.tire_stiffness)
         return (
             strut,
             load,
-            unsprung_acceleration(strut, load, p.wheels, unsprung_mass(p), p.gravity),
+            unsprung_acceleration(strut, load, p.wheels, p.unsprung_mass, p.gravity),
         )
     strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
     if p.load_mode == LOAD_GEAR:
@@ -101,7 +99,7 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     [N, N, m, m/s, -, m/s, -, m/s^2]; p is a :class:`~.types.LandingModel` or
     :class:`~.types.TwoMassModel`. zu, zudot: the unsprung mass's
     displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise);
-    unsprung: a literal, whether ``p`` has them (a two-mass kernel).
+    unsprung: the kind of model, TWO_MASS where ``p`` has them.
     """
     strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
