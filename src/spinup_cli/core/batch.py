@@ -261,7 +261,7 @@ def land_points(
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
                         record_spinup(
-                            Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, S, unsprung
+                            Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, unsprung
                         )
                     if peak_step(obs, lane, stats):
                         record_peaks(
@@ -274,7 +274,6 @@ def land_points(
                             lane_speed[lane],
                             P,
                             stats,
-                            S,
                             unsprung,
                         )
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]

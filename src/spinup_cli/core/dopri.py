@@ -105,10 +105,11 @@ LOCATE_ITERATIONS = 60  # bisection on the dense output: 2^-60 of a step
 # A peak's golden-section search on the dense output: 0.618^48 = 1e-10 of a step.
 PEAK_ITERATIONS = 48
 GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
-# Whether a quantity still climbs at a step's end is read on the dense output
-# this fraction of the step before it: small enough that a peak it misses
-# lies within 1e-3 h of the node, where the peak exceeds the node's value by
-# O((1e-3 h)^2), large enough to stay clear of rounding.
+# Whether a quantity still climbs at a step's end (or already falls at its
+# start) is read on the dense output this fraction of the step inside it:
+# small enough that a peak it misses lies within 1e-3 h of the node, where
+# the peak exceeds the node's value by O((1e-3 h)^2), large enough to stay
+# clear of rounding.
 CLIMB_TEST = 1e-3
 
 
@@ -287,16 +288,14 @@ def peak_step(obs, lane, stats):
 
 
 @inline
-def dense_peak_value(Y, K, lane, h, theta, speed, p, S, which, unsprung):
+def dense_peak_value(Y, K, lane, h, theta, speed, p, which, unsprung):
     """Peak quantity ``which`` (0 load, 1 friction, 2 drag) at ``t + θh`` on the dense output."""
-    dense_state(Y, K, lane, h, theta, S)
-    q = lane_model(p, lane)
-    patch = contact_in(S, lane, speed, q, unsprung)
+    patch = dense_contact(Y, K, lane, h, theta, speed, lane_model(p, lane), unsprung)
     return peak_values(patch[1], patch[6])[which]
 
 
 @inline
-def locate_peak(Y, K, lane, h, speed, p, S, which, unsprung):
+def locate_peak(Y, K, lane, h, speed, p, which, unsprung):
     """``(θ, value)`` of quantity ``which``'s largest value in the lane's step, θ in [0, 1].
 
     Golden-section search on the dense output (a peak of a step is one
@@ -306,29 +305,33 @@ def locate_peak(Y, K, lane, h, speed, p, S, which, unsprung):
     lo, hi = 0.0, 1.0
     x1 = hi - GOLDEN * (hi - lo)
     x2 = lo + GOLDEN * (hi - lo)
-    f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which, unsprung)
-    f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which, unsprung)
+    f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, which, unsprung)
+    f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, which, unsprung)
     for _ in range(PEAK_ITERATIONS):
         if f1 < f2:
             lo, x1, f1 = x1, x2, f2
             x2 = lo + GOLDEN * (hi - lo)
-            f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, S, which, unsprung)
+            f2 = dense_peak_value(Y, K, lane, h, x2, speed, p, which, unsprung)
         else:
             hi, x2, f2 = x2, x1, f1
             x1 = hi - GOLDEN * (hi - lo)
-            f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, S, which, unsprung)
+            f1 = dense_peak_value(Y, K, lane, h, x1, speed, p, which, unsprung)
     return (x1, f1) if f1 >= f2 else (x2, f2)
 
 
 @jit
-def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S, unsprung):
+def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, unsprung):
     """Fold the lane's step into its peaks, located on the dense output (before :func:`accept`).
 
-    For each quantity whose peak the step may hold (:func:`holds_peak`): a
-    step that climbs and still climbs at its end leaves the peak at its end,
-    which the next step takes up; any other is searched (:func:`locate_peak`).
-    The peaks are then those of the continuous solution, wherever the steps
-    fall. ``t`` [s] is the step's start.
+    For each quantity whose peak the step may hold (:func:`holds_peak`), the
+    dense output is read CLIMB_TEST of the step inside its end that moved:
+    a step that climbs and still climbs at its end leaves the peak at its
+    end, which the next step takes up, and a step that starts at the peak
+    and falls from its start leaves the peak where it was. Only a step that
+    turns inside is searched (:func:`locate_peak`). The peaks are then those
+    of the continuous solution, wherever the steps fall. ``t`` [s] is the
+    step's start. Every node's value is already within its peak, so the
+    step's start needs no second look.
     """
     ends = peak_values(obs[OBS_LOAD, lane], obs[OBS_MU, lane])
     for which in range(PEAKED):
@@ -337,16 +340,16 @@ def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, S, unsprung):
         peak = stats[PEAK_LOAD + which, lane]
         if not holds_peak(before, after, peak):
             continue
+        if after > before:
+            probe, edge = 1.0 - CLIMB_TEST, after
+        else:
+            probe, edge = CLIMB_TEST, before
+        turns = dense_peak_value(Y, K, lane, h, probe, speed, p, which, unsprung) > edge
         theta, value = 1.0, after
-        climbing = after > before and (
-            dense_peak_value(Y, K, lane, h, 1.0 - CLIMB_TEST, speed, p, S, which, unsprung) <= after
-        )
-        if not climbing:
-            inside, found = locate_peak(Y, K, lane, h, speed, p, S, which, unsprung)
+        if turns:
+            inside, found = locate_peak(Y, K, lane, h, speed, p, which, unsprung)
             if found > value:
                 theta, value = inside, found
-            if before > value:
-                theta, value = 0.0, before
         if value > peak:
             stats[PEAK_LOAD + which, lane] = value
             if which == PEAK_DRAG - PEAK_LOAD:
@@ -475,43 +478,72 @@ def out_of_steps(steps, rejected, max_steps):
 
 
 @inline
-def dense_state(Y, K, lane, h, theta, out):
-    """State at ``t + θh`` inside the lane's last step into ``out[:, lane]`` (Shampine)."""
+def dense_weights(theta):
+    """The dense output's weights ``w_s(θ) = Σ_j P[s,j] θ^(j+1)``, s = 0..6 (Shampine)."""
     t2 = theta * theta
     t3 = t2 * theta
     t4 = t3 * theta
-    for i in range(Y.shape[0]):
-        acc = 0.0
-        for st in range(7):
-            w = DENSE[st, 0] * theta + DENSE[st, 1] * t2 + DENSE[st, 2] * t3 + DENSE[st, 3] * t4
-            acc += K[st, i, lane] * w
-        out[i, lane] = Y[i, lane] + h * acc
-
-
-@jit
-def contact_in(S, lane, speed, p, unsprung):
-    """:func:`~.rhs.contact` of the state ``S[:, lane]``, for a model of kind ``unsprung``.
-
-    Off the vectorised paths (the peak and spin-up searches, the history):
-    compiled once per kind of model rather than inlined at each.
-    """
-    zu = S[UNSPRUNG, lane] if unsprung is not None else 0.0
-    zudot = S[UNSPRUNG_RATE, lane] if unsprung is not None else 0.0
-    return contact(S[0, lane], S[1, lane], S[2, lane], S[3, lane], zu, zudot, speed, p, unsprung)
+    return (
+        DENSE[0, 0] * theta + DENSE[0, 1] * t2 + DENSE[0, 2] * t3 + DENSE[0, 3] * t4,
+        DENSE[1, 0] * theta + DENSE[1, 1] * t2 + DENSE[1, 2] * t3 + DENSE[1, 3] * t4,
+        DENSE[2, 0] * theta + DENSE[2, 1] * t2 + DENSE[2, 2] * t3 + DENSE[2, 3] * t4,
+        DENSE[3, 0] * theta + DENSE[3, 1] * t2 + DENSE[3, 2] * t3 + DENSE[3, 3] * t4,
+        DENSE[4, 0] * theta + DENSE[4, 1] * t2 + DENSE[4, 2] * t3 + DENSE[4, 3] * t4,
+        DENSE[5, 0] * theta + DENSE[5, 1] * t2 + DENSE[5, 2] * t3 + DENSE[5, 3] * t4,
+        DENSE[6, 0] * theta + DENSE[6, 1] * t2 + DENSE[6, 2] * t3 + DENSE[6, 3] * t4,
+    )
 
 
 @inline
-def locate_spinup(Y, K, lane, h, speed, p, S, unsprung):
-    """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection).
+def dense_row(Y, K, lane, h, weights, row):
+    """Row ``row`` of the lane's state inside its last step, at the θ of ``weights``
+    (:func:`dense_weights`): ``y + h Σ_s K_s w_s(θ)``."""
+    acc = 0.0
+    for st in range(7):
+        acc += K[st, row, lane] * weights[st]
+    return Y[row, lane] + h * acc
 
-    ``S[:, lane]``, free once the step's stages are done, holds the trial states.
+
+@jit
+def contact_at(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
+    """:func:`~.rhs.contact` for a model of kind ``unsprung``, off the vectorised paths
+    (the peak and spin-up searches, the history).
+
+    Compiled once per kind of model rather than inlined at each, and on
+    scalars only: an array argument would cost two atomic reference counts a
+    call.
     """
+    return contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung)
+
+
+@inline
+def dense_contact(Y, K, lane, h, theta, speed, p, unsprung):
+    """:func:`contact_at` of the lane's state at ``t + θh`` on the dense output,
+    forming only the rows the right-hand side reads."""
+    w = dense_weights(theta)
+    zu = dense_row(Y, K, lane, h, w, UNSPRUNG) if unsprung is not None else 0.0
+    zudot = dense_row(Y, K, lane, h, w, UNSPRUNG_RATE) if unsprung is not None else 0.0
+    return contact_at(
+        dense_row(Y, K, lane, h, w, 0),
+        dense_row(Y, K, lane, h, w, 1),
+        dense_row(Y, K, lane, h, w, 2),
+        dense_row(Y, K, lane, h, w, 3),
+        zu,
+        zudot,
+        speed,
+        p,
+        unsprung,
+    )
+
+
+@inline
+def locate_spinup(Y, K, lane, h, speed, p, unsprung):
+    """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection)."""
     lo, hi = 0.0, 1.0
+    q = lane_model(p, lane)
     for _ in range(LOCATE_ITERATIONS):
         mid = 0.5 * (lo + hi)
-        dense_state(Y, K, lane, h, mid, S)
-        q = lane_model(p, lane)
-        if abs(contact_in(S, lane, speed, q, unsprung)[4]) <= SPINUP_SLIP:
+        if abs(dense_contact(Y, K, lane, h, mid, speed, q, unsprung)[4]) <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid
@@ -529,9 +561,9 @@ def spinup_crossed(spinup_time, slip):
 
 
 @jit
-def record_spinup(Y, K, lane, t, h, speed, p, stats, S, unsprung):
+def record_spinup(Y, K, lane, t, h, speed, p, stats, unsprung):
     """Locate the spin-up inside the lane's step, before :func:`accept` moves on."""
-    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, S, unsprung)
+    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, unsprung)
 
 
 @inline
@@ -557,9 +589,11 @@ def record_row(history, row, t, Y, speed, p, unsprung):
         grown = np.empty((2 * history.shape[0] + 16, history.shape[1]))
         grown[: history.shape[0]] = history
         history = grown
-    strut, load, radius, vr, slip, dbristle, mu, _ = contact_in(Y, 0, speed, p, unsprung)
     zu = Y[UNSPRUNG, 0] if unsprung is not None else 0.0
     zudot = Y[UNSPRUNG_RATE, 0] if unsprung is not None else 0.0
+    strut, load, radius, vr, slip, dbristle, mu, _ = contact_at(
+        Y[0, 0], Y[1, 0], Y[2, 0], Y[3, 0], zu, zudot, speed, p, unsprung
+    )
     history[row, 0] = t
     history[row, 1] = load
     history[row, 2] = mu * load
@@ -638,9 +672,9 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
         retried = outcome == REJECT
         if outcome == ACCEPT:
             if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
-                record_spinup(Y, K, 0, t, h[0], speed, p, stats, S, unsprung)
+                record_spinup(Y, K, 0, t, h[0], speed, p, stats, unsprung)
             if peak_step(obs, 0, stats):
-                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, S, unsprung)
+                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, unsprung)
             t = s.duration if last else t + h[0]
             accept(Y, Y_new, K, obs, 0, stats, counts)
             if record:
