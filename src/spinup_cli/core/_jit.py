@@ -102,5 +102,6 @@ def _power_of_two(k):
     return build
 
 
-# Compiled code calls elementary.exp as written, with the power of two above.
+# Compiled code calls elementary's exponential as written, with the power of two above.
+register_jitable(elementary.exp_fraction)
 register_jitable(elementary.exp)

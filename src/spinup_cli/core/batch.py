@@ -159,7 +159,7 @@ def land_points(
     counts = np.zeros((3, lanes), dtype=np.int64)
     # The solver settings of each lane's landing, as arrays the vectorised
     # passes can read.
-    lane_speed = np.ones(lanes)
+    lane_speed = np.ones((2, lanes))  # v [m/s] and 1/v [s/m] (dopri.evaluate_lanes)
     lane_atol = np.ones(lanes)
     lane_rtol = np.ones(lanes)
     lane_duration = np.zeros(lanes)
@@ -189,7 +189,8 @@ def land_points(
                     s = solvers[solver_of[queued]]
                     point[lane] = queued
                     store_lane(P, p, queued, lane)
-                    lane_speed[lane] = speeds[queued]
+                    lane_speed[0, lane] = speeds[queued]
+                    lane_speed[1, lane] = 1.0 / speeds[queued]
                     lane_atol[lane] = s.atol
                     lane_rtol[lane] = s.rtol
                     lane_duration[lane] = s.duration
@@ -261,7 +262,7 @@ def land_points(
                 if outcome == ACCEPT:
                     if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
                         record_spinup(
-                            Y, K, lane, t[lane], h[lane], lane_speed[lane], P, stats, unsprung
+                            Y, K, lane, t[lane], h[lane], lane_speed[0, lane], P, stats, unsprung
                         )
                     if peak_step(obs, lane, stats):
                         record_peaks(
@@ -271,7 +272,7 @@ def land_points(
                             lane,
                             t[lane],
                             h[lane],
-                            lane_speed[lane],
+                            lane_speed[0, lane],
                             P,
                             stats,
                             unsprung,

@@ -140,7 +140,8 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
     The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
     passed per lane, it vectorises and needs no reference counting. Lanes
     that are idle compute on stale values, which is cheaper than asking.
-    ``observed``, a literal, is true where the observables are read: at
+    speeds: two rows of one value per lane, the touchdown speed v [m/s] and
+    its reciprocal 1/v [s/m]. ``observed``, a literal, is true where the observables are read: at
     touchdown and at the end of a step (FSAL); ``unsprung``, the kind of
     model (rhs.ONE_MASS or TWO_MASS: whether the state has the unsprung
     mass's rows).
@@ -155,7 +156,8 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
             S[3, lane],
             zu,
             zudot,
-            speeds[lane],
+            speeds[0, lane],
+            speeds[1, lane],
             lane_model(p, lane),
             unsprung,
         )
@@ -367,7 +369,10 @@ def last_node(obs, lane, stats):
 
 @jit
 def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, unsprung):
-    """Set up a landing at touchdown in ``lane``, at ``speeds[lane]``; return its first step [s]."""
+    """Set up a landing at touchdown in ``lane``, at ``speeds[0, lane]``; return its first step.
+
+    The step in [s]; speeds as :func:`evaluate_lanes` takes them.
+    """
     for i in range(Y.shape[0]):
         Y[i, lane] = 0.0
     Y[1, lane] = sink_rate
@@ -513,7 +518,7 @@ def contact_at(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     scalars only: an array argument would cost two atomic reference counts a
     call.
     """
-    return contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung)
+    return contact(z, zdot, omega, bristle, zu, zudot, speed, 1.0 / speed, p, unsprung)
 
 
 @inline
@@ -638,7 +643,9 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     K = np.empty((7, size, 1))
     obs = np.empty((3, 1))
     h = np.empty(1)
-    speeds = np.full(1, speed)
+    speeds = np.empty((2, 1))
+    speeds[0, 0] = speed
+    speeds[1, 0] = 1.0 / speed
     atol = np.full(1, s.atol)
     rtol = np.full(1, s.rtol)
     err = np.empty(1)

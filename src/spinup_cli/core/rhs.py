@@ -32,7 +32,7 @@ spring_load = inline(tire.spring_load)
 rolling_radius = inline(tire.rolling_radius)
 slip_velocity = inline(tire.slip_velocity)
 slip_ratio = inline(tire.slip_ratio)
-stribeck = inline(friction.stribeck)
+stribeck_fraction = inline(friction.stribeck_fraction)
 bristle_rate = inline(friction.bristle_rate)
 friction_coefficient = inline(friction.friction_coefficient)
 wheel_acceleration = inline(wheel.wheel_acceleration)
@@ -92,14 +92,16 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
 
 
 @inline
-def contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
+def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     """Everything at the contact patch for one state.
 
     Returns ``(strut, load, radius, slip_vel, slip, bristle_rate, mu, z̈_u)`` in
     [N, N, m, m/s, -, m/s, -, m/s^2]; p is a :class:`~.types.LandingModel` or
     :class:`~.types.TwoMassModel`. zu, zudot: the unsprung mass's
     displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise);
-    unsprung: the kind of model, TWO_MASS where ``p`` has them.
+    speed: the touchdown speed v [m/s], and per_speed its reciprocal 1/v
+    [s/m], taken once a landing (the slip ratio's division becomes a
+    product); unsprung: the kind of model, TWO_MASS where ``p`` has them.
     """
     strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
@@ -107,16 +109,19 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     else:
         radius = p.static_radius
     vr = slip_velocity(speed, radius, omega)  # eq. 10
-    g = stribeck(vr, p.mu_coulomb, p.mu_static, p.stribeck_velocity)  # eq. 13
-    dbristle = bristle_rate(vr, bristle, p.sigma0, g)  # eq. 14
+    # g = g_numerator / g_denominator, never divided out: eq. 14 divides by it.
+    g_numerator, g_denominator = stribeck_fraction(
+        vr, p.mu_coulomb, p.mu_static, p.stribeck_velocity
+    )  # eq. 13
+    dbristle = bristle_rate(vr, bristle, p.sigma0, g_numerator, g_denominator)  # eq. 14
     mu = friction_coefficient(
         bristle, dbristle, vr, p.sigma0, p.sigma1, p.sigma2, p.friction_limit
     )  # eq. 15
-    return strut, load, radius, vr, slip_ratio(vr, speed), dbristle, mu, zuddot
+    return strut, load, radius, vr, slip_ratio(vr, per_speed), dbristle, mu, zuddot
 
 
 @inline
-def rates(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
+def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     """Time derivatives of the state and what the integrator observes there.
 
     Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, ż_u, z̈_u, load [N],
@@ -124,7 +129,7 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     the FSAL stage at the end of a step also gives that step's peaks and slip.
     """
     strut, load, radius, vr, slip, dbristle, mu, zuddot = contact(
-        z, zdot, omega, bristle, zu, zudot, speed, p, unsprung
+        z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung
     )
     drag = mu * load  # F_x
     return (

@@ -2,13 +2,15 @@
 
 libm's ``exp`` is an opaque call: the compiler cannot vectorise a loop that
 makes it, and the right-hand side (eq. 13) needs one per evaluation. This one
-is fdlibm's algorithm (``e_exp.c``, error below 1 ulp) in plain arithmetic:
-Cody-Waite reduction ``x = k ln 2 + r`` with ``|r| <= ln 2 / 2``, ``e^r`` from
-a rational function of ``r`` whose polynomial part has degree 5 in ``r^2``
+is fdlibm's algorithm (``e_exp.c``) in plain arithmetic: Cody-Waite
+reduction ``x = k ln 2 + r`` with ``|r| <= ln 2 / 2``, ``e^r`` from a
+rational function of ``r`` whose polynomial part has degree 5 in ``r^2``
 (fewer operations than the degree-13 Taylor polynomial it replaced), and
-``2^k`` put together from its bits; every branch is a select. In Python
-``2^k`` comes from ``math.ldexp``; in compiled code ``core._jit`` supplies a
-bit cast.
+``2^k`` put together from its bits; every branch is a select. The rational
+function is kept as a fraction (:func:`exp_fraction`), so that a caller
+that divides by the exponential anyway takes one division, not two;
+:func:`exp` divides it out, within 1 ulp of libm. In Python ``2^k`` comes
+from ``math.ldexp``; in compiled code ``core._jit`` supplies a bit cast.
 """
 
 import math
@@ -38,20 +40,33 @@ def power_of_two(k):
     return math.ldexp(1.0, int(k))
 
 
-def exp(x):
-    """``e^x`` [-] within 1 ulp of libm; inf and 0 where libm overflows and underflows; NaN kept."""
+def exp_fraction(x):
+    """``(n, d)`` [-, -] with ``e^x = n / d``: fdlibm's rational function, its division left out.
+
+    A caller that divides by a multiple of ``e^x`` anyway (the bristle rate
+    of eq. 14 divides by the Stribeck curve of eq. 13) folds this division
+    into its own: the divider is a CPU's slowest unit, and on AVX-512 the
+    kernels' evaluations wait on it. n carries 2^k and a NaN argument; d lies
+    in [0.8, 1.2].
+    """
     safe = x if x == x else 0.0  # NaN: compute on 0, return x at the end
     clamped = min(max(safe, LOWEST), HIGHEST)
     # k stays a float: converting a vector of floats to integers is one lane
     # at a time without AVX-512, and cost 70 % of the right-hand side on AVX2.
     k = whole_floor(clamped * LOG2E + 0.5)
-    hi = clamped - k * LN2_HI
-    lo = k * LN2_LO
-    r = hi - lo
+    r = (clamped - k * LN2_HI) - k * LN2_LO
     r2 = r * r
     c = r - r2 * (P1 + r2 * (P2 + r2 * (P3 + r2 * (P4 + r2 * P5))))
-    poly = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi)  # e^r
+    # e^r = 1 + r + r c / (2 - c) = (2 - c + 2 r) / (2 - c), both halved so
+    # that n stays as large as e^x, and no larger, before the division.
+    d = 1.0 - 0.5 * c
     # 2^k as two factors, so that each stays a normal number down to 2^-1075.
     half = whole_floor(0.5 * k)
-    value = poly * power_of_two(half) * power_of_two(k - half)
-    return value if x == x else x
+    n = (d + r) * power_of_two(half) * power_of_two(k - half)
+    return (n if x == x else x), d
+
+
+def exp(x):
+    """``e^x`` [-] within 1 ulp of libm; inf and 0 where libm overflows and underflows; NaN kept."""
+    n, d = exp_fraction(x)
+    return n / d

@@ -2,7 +2,18 @@
 
 import math
 
-from .elementary import exp
+from .elementary import exp_fraction
+
+
+def stribeck_fraction(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
+    """``(n, d)`` [-, -] with the Stribeck curve ``g(v_r) = n / d`` (:func:`stribeck`).
+
+    The bristle rate (eq. 14) divides by g: as a fraction, its division and
+    the exponential's are one (elementary.exp_fraction).
+    """
+    # elementary's exponential, not math.exp: it lets the kernels vectorise over lanes.
+    n, d = exp_fraction(-math.sqrt(abs(slip_vel) * (1.0 / stribeck_velocity)))
+    return mu_coulomb * d + (mu_static - mu_coulomb) * n, d
 
 
 def stribeck(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
@@ -10,18 +21,17 @@ def stribeck(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
 
     slip_vel [m/s], stribeck_velocity [m/s].
     """
-    # elementary.exp, not math.exp: it lets the kernels vectorise over lanes.
-    return mu_coulomb + (mu_static - mu_coulomb) * exp(
-        -math.sqrt(abs(slip_vel) * (1.0 / stribeck_velocity))
-    )
+    n, d = stribeck_fraction(slip_vel, mu_coulomb, mu_static, stribeck_velocity)
+    return n / d
 
 
-def bristle_rate(slip_vel, bristle, sigma0, stribeck_value):
-    """``dz̃/dt = v_r - σ0 |v_r| z̃ / g(v_r)`` [m/s].
+def bristle_rate(slip_vel, bristle, sigma0, stribeck_numerator, stribeck_denominator):
+    """``dz̃/dt = v_r - σ0 |v_r| z̃ / g(v_r)`` [m/s], g given as the fraction
+    ``stribeck_numerator / stribeck_denominator`` (:func:`stribeck_fraction`).
 
     slip_vel [m/s], bristle: the internal state z̃ [m], sigma0 [1/m].
     """
-    return slip_vel - sigma0 * abs(slip_vel) * bristle / stribeck_value
+    return slip_vel - sigma0 * abs(slip_vel) * bristle * stribeck_denominator / stribeck_numerator
 
 
 def friction_coefficient(bristle, bristle_rate_, slip_vel, sigma0, sigma1, sigma2, limit):

@@ -29,9 +29,13 @@ def slip_velocity(speed, radius, wheel_speed):
     return speed - radius * wheel_speed
 
 
-def slip_ratio(slip_vel, speed):
-    """Slip ratio, eq. 12, ``λ = v_r / v`` [-]; 1 for a locked wheel."""
-    return slip_vel / speed
+def slip_ratio(slip_vel, per_speed):
+    """Slip ratio, eq. 12, ``λ = v_r / v`` [-]; 1 for a locked wheel.
+
+    slip_vel v_r [m/s]; per_speed: the reciprocal of the speed, 1/v [s/m],
+    taken once a landing: a product costs less than a division.
+    """
+    return slip_vel * per_speed
 
 
 def initial_wheel_speed(initial_slip, speed, static_radius):
