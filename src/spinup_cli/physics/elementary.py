@@ -58,7 +58,7 @@ def exp_fraction(x):
     r2 = r * r
     c = r - r2 * (P1 + r2 * (P2 + r2 * (P3 + r2 * (P4 + r2 * P5))))
     # e^r = 1 + r + r c / (2 - c) = (2 - c + 2 r) / (2 - c), both halved so
-    # that n stays as large as e^x, and no larger, before the division.
+    # that n stays within d (<= 1.18) of e^x: it overflows only where e^x does.
     d = 1.0 - 0.5 * c
     # 2^k as two factors, so that each stays a normal number down to 2^-1075.
     half = whole_floor(0.5 * k)
