@@ -298,9 +298,9 @@ def dense_peak_value(Y, K, lane, h, theta, speed, p, which, unsprung):
     """Peak quantity ``which`` (0 load, 1 friction, 2 drag) at ``t + θh`` on the dense output.
 
     Compiled once and called, not inlined at its five calls (record_peaks,
-    locate_peak): inlined, it was 30 % of each kernel's first compile. The
-    calls are rare, three a landing at the paper's settings: peaks are read
-    only on steps that may hold one.
+    locate_peak): inlined, it was a quarter to a third of a kernel's cold
+    compile (the batched kernel's, spinup run's). The calls are rare, three
+    a landing at the baseline: peaks are read only on steps that may hold one.
     """
     patch = dense_contact(Y, K, lane, h, theta, speed, lane_model(p, lane), unsprung)
     return peak_values(patch[1], patch[6])[which]
