@@ -24,14 +24,11 @@ def write_config(tmp_path):
 def refused(tmp_path):
     """Run ``spinup COMMAND CONFIG ARGS --output never.parquet``; assert exit 2
     and nothing written beside it; return what it printed."""
-    from click.testing import CliRunner
-
-    from spinup_cli.cli import main
+    from processes import invoke
 
     def run(command, config, *args):
         out = tmp_path / "never.parquet"
-        arguments = [command, str(config), *map(str, args), "--output", str(out)]
-        result = CliRunner().invoke(main, arguments, catch_exceptions=False)
+        result = invoke(command, config, *args, "--output", out)
         assert result.exit_code == 2, result.output
         assert not list(tmp_path.glob("never.parquet*"))
         return result.output

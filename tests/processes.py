@@ -1,9 +1,20 @@
-"""Helpers for tests that start, watch and kill `spinup` processes."""
+"""Helpers for tests that run `spinup`'s commands: in this process (click's
+CliRunner), or as processes they start, watch and kill."""
 
+import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+from click.testing import CliRunner
+
+from spinup_cli.cli import main
+
+
+def invoke(*args, env=None):
+    """``spinup ARGS`` in this process; exceptions other than click's propagate."""
+    return CliRunner().invoke(main, [str(a) for a in args], env=env, catch_exceptions=False)
 
 
 def spinup(*args, **kwargs):
@@ -18,6 +29,15 @@ def wait_for_chunks(folder, count, proc, timeout=120):
         assert proc.poll() is None, "the sweep ended before it could be interrupted"
         time.sleep(0.05)
     raise AssertionError("no checkpoints appeared")
+
+
+def kill_after_chunks(partial, count, *args):
+    """Start ``spinup ARGS`` and kill it (SIGKILL: no clean-up of its own) once
+    ``count`` checkpoints are in its ``partial`` folder."""
+    proc = spinup(*args)
+    wait_for_chunks(partial, count, proc)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
 
 
 def children(pid):

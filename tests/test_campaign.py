@@ -2,24 +2,21 @@
 
 import json
 import math
-import signal
 
 import numpy as np
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 from scipy import stats
 
 from spinup_cli import summarize
 from spinup_cli.campaign import Campaign
 from spinup_cli.chunks import LocalProcesses
-from spinup_cli.cli import main
 from spinup_cli.config import parse_config
 from spinup_cli.landing import run_landing
 from spinup_cli.orchestration import sweep_to_file
 from spinup_cli.summary import paired_ratio
 
-from processes import spinup, wait_for_chunks
+from processes import invoke, kill_after_chunks
 
 SOLVER = "[solver]\nmax_step = 2e-3\n"
 INPUTS = """
@@ -39,10 +36,6 @@ def campaign_text(landings, sampler="random", seed=2015, inputs=INPUTS, compare=
         f"{SOLVER}[campaign]\nlandings = {landings}\nseed = {seed}\n"
         f'sampler = "{sampler}"\n{inputs}{compare}'
     )
-
-
-def invoke(*args):
-    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
 
 
 def truncated(dist, low=-np.inf, high=np.inf):
@@ -138,10 +131,7 @@ def test_workers_kill_9_and_resume_give_the_same_file(write_config, tmp_path):
         sweep_to_file(loaded, out, backend=backend)
         assert out.read_bytes() == clean.read_bytes(), workers
     out, partial = tmp_path / "r.parquet", tmp_path / "r.parquet.partial"
-    proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
-    wait_for_chunks(partial, 10, proc)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_after_chunks(partial, 10, "sweep", config, "--output", out, "--workers", 2, "--quiet")
     assert not out.exists()
     changed = write_config(RESUMABLE.replace("seed = 2015", "seed = 2016"), "changed.toml")
     refused = invoke("sweep", changed, "--output", out, "--resume")

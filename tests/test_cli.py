@@ -9,16 +9,12 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 
 from spinup_cli import __version__
-from spinup_cli.cli import main
+
+from processes import invoke
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def invoke(*args):
-    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
 
 
 def test_version():

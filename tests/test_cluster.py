@@ -12,15 +12,13 @@ import time
 
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 from distributed import Client, LocalCluster
 
-from spinup_cli.cli import main
 from spinup_cli.cluster import DaskCluster
 from spinup_cli.config import parse_config
 from spinup_cli.orchestration import sweep
 
-from processes import alive, spinup, wait_for_chunks
+from processes import alive, invoke, kill_after_chunks, spinup, wait_for_chunks
 
 # 1600 points in 100 chunks of 16; a small max_step makes each chunk cost
 # enough (about 0.1 s) that a kill lands while chunks are in flight.
@@ -40,10 +38,6 @@ sink_rate = [1.5, 2.5]
 # The scheduler always serves /health and /metrics over HTTP, on 8787 when free.
 pytestmark = pytest.mark.filterwarnings("ignore:Port 8787 is already in use")
 QUICK_TIMEOUT = {"DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "3s"}
-
-
-def invoke(*args, env=None):
-    return CliRunner().invoke(main, [str(a) for a in args], env=env, catch_exceptions=False)
 
 
 def local_cluster():
@@ -156,10 +150,9 @@ def test_resume_after_the_client_is_killed(cluster, reference, tmp_path):
     config, local = reference["slow"]
     out = tmp_path / "c.parquet"
     partial = tmp_path / "c.parquet.partial"
-    proc = spinup("sweep", config, "--output", out, "--scheduler", cluster.scheduler_address)
-    wait_for_chunks(partial, 10, proc)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_after_chunks(
+        partial, 10, "sweep", config, "--output", out, "--scheduler", cluster.scheduler_address
+    )
     assert not out.exists()
     kept = len(list(partial.glob("chunk-*.parquet")))
     assert 10 <= kept < 100

@@ -7,14 +7,14 @@ import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
 import pytest
-from click.testing import CliRunner
 
 from spinup_cli.chunks import LocalProcesses
-from spinup_cli.cli import main
 from spinup_cli.config import parse_config
 from spinup_cli.grid import Grid
 from spinup_cli.landing import Problem, run_landing, solve_points
 from spinup_cli.orchestration import sweep, sweep_to_file
+
+from processes import invoke
 
 SOLVER = "[solver]\nmax_step = 2e-3\n"
 MASSES = (200000.0, 295743.0)
@@ -29,10 +29,6 @@ slip_ratio = [1.0, 0.5]
 "model.vertical_load" = ["gear", "static"]
 """
 RESULTS = ["initial_wheel_speed", "wear", "spinup_time", "peak_load", "peak_friction", "steps"]
-
-
-def invoke(*args):
-    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
 
 
 def equal(a, b):

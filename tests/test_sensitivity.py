@@ -3,7 +3,6 @@ machinery, and its indices held against closed forms and written-out estimators.
 
 import json
 import math
-import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -11,16 +10,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 
 from spinup_cli.chunks import LocalProcesses
-from spinup_cli.cli import main
 from spinup_cli.config import SensitivitySpec, load_config, parse_config
 from spinup_cli.orchestration import sweep, sweep_to_file
 from spinup_cli.sensitivity import analyze, indices_metadata, sample_matrix
 from spinup_cli.storage import read_frame, read_metadata
 
-from processes import spinup, wait_for_chunks
+from processes import invoke, kill_after_chunks
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLVER = "[solver]\nmax_step = 2e-3\n"
@@ -35,10 +32,6 @@ def analysis_text(samples=64, method="sobol", inputs=None, compare="", extra="")
         f'{SOLVER}{extra}[sensitivity]\nmethod = "{method}"\nsamples = {samples}\nseed = 7\n'
         f'outputs = ["wear", "spinup_time"]\n[sensitivity.inputs]\n{inputs}{compare}'
     )
-
-
-def invoke(*args):
-    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
 
 
 def run_to_file(config, path, backend=None):
@@ -174,10 +167,9 @@ def test_workers_resume_and_indices_give_the_same_file(write_config, tmp_path):
     assert spawned.read_bytes() == clean.read_bytes()
     # Killed part-way, resumed: the same file.
     out, partial = tmp_path / "r.parquet", tmp_path / "r.parquet.partial"
-    proc = spinup("sensitivity", config, "--output", out, "--workers", 2, "--quiet")
-    wait_for_chunks(partial, 10, proc)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_after_chunks(
+        partial, 10, "sensitivity", config, "--output", out, "--workers", 2, "--quiet"
+    )
     assert not out.exists()
     resumed = invoke("sensitivity", config, "--output", out, "--resume", "--quiet")
     assert resumed.exit_code == 0, resumed.output

@@ -14,18 +14,16 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 import pytest
-from click.testing import CliRunner
 
 from spinup_cli import chunks
 from spinup_cli.chunks import ChunkPlan, LocalProcesses
-from spinup_cli.cli import main
 from spinup_cli.config import load_config, parse_config
 from spinup_cli.grid import Grid
 from spinup_cli.landing import run_landing
 from spinup_cli.orchestration import _manifest, sweep, sweep_to_file
 from spinup_cli.storage import Checkpoints, read_metadata
 
-from processes import alive, children, cmdline, spinup, wait_for_chunks
+from processes import alive, children, cmdline, invoke, kill_after_chunks, spinup, wait_for_chunks
 
 SMALL = """
 [solver]
@@ -35,10 +33,6 @@ slip_ratio = { start = 0.0, stop = 1.0, num = 5 }
 touchdown_speed = [70.0, 80.0, 90.0]
 sink_rate = [1.5, 2.5, 3.0]
 """
-
-
-def invoke(*args):
-    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
 
 
 def test_grid_order_and_values(write_config, tmp_path):
@@ -351,10 +345,7 @@ def test_a_damaged_checkpoint_is_recomputed_not_used(write_config, tmp_path, how
     config = write_config(RESUMABLE)
     out = tmp_path / "d.parquet"
     partial = tmp_path / "d.parquet.partial"
-    proc = spinup("sweep", config, "--output", out, "--workers", 2, "--quiet")
-    wait_for_chunks(partial, 10, proc)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_after_chunks(partial, 10, "sweep", config, "--output", out, "--workers", 2, "--quiet")
     victim = sorted(partial.glob("chunk-*.parquet"))[3]
     damage(victim, how)
     resumed = spinup(
@@ -577,10 +568,7 @@ def test_set_is_part_of_the_sweep_and_its_resume(write_config, tmp_path):
     out = tmp_path / "s.parquet"
     partial = tmp_path / "s.parquet.partial"
     heavier = ["--set", "aircraft.mass=300000.0"]
-    proc = spinup("sweep", config, "--output", out, "--quiet", *heavier)
-    wait_for_chunks(partial, 5, proc)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_after_chunks(partial, 5, "sweep", config, "--output", out, "--quiet", *heavier)
     # The same file without the --set, or with another value, is another config.
     for other in ([], ["--set", "aircraft.mass=290000.0"]):
         refused = invoke("sweep", config, "--output", out, "--resume", *other)
