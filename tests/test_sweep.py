@@ -15,7 +15,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 import pytest
 
-from spinup_cli import chunks
+from spinup_cli import chunks, storage
 from spinup_cli.chunks import ChunkPlan, LocalProcesses
 from spinup_cli.config import load_config, parse_config
 from spinup_cli.grid import Grid
@@ -523,6 +523,25 @@ def test_outputs_that_are_not_parquet_files_are_refused(write_config, tmp_path, 
     assert list(tmp_path.iterdir()) == [config]
     via_config = write_config(SMALL + f'[output]\npath = "{tmp_path / name}"\n', "c2.toml")
     assert invoke("sweep", via_config).exit_code == 2
+
+
+def test_an_output_whose_lock_cannot_be_made_is_refused(write_config, tmp_path, monkeypatch):
+    config = write_config(SMALL)
+    if Path("/proc/self").is_dir():  # Linux: /proc takes no new files
+        result = invoke("sweep", config, "--output", "/proc/spinup-test.parquet")
+        assert result.exit_code == 2, result.output
+        assert "cannot write beside /proc/spinup-test.parquet" in result.output
+        assert "choose another --output" in result.output
+
+    # A read-only file system under folders the sweep made: they go again.
+    def read_only(self):
+        raise OSError(errno.EROFS, os.strerror(errno.EROFS), str(self.path))
+
+    monkeypatch.setattr(storage.SweepLock, "_lock_file", read_only)
+    result = invoke("sweep", config, "--output", tmp_path / "new" / "deeper" / "x.parquet")
+    assert result.exit_code == 2, result.output
+    assert "x.parquet.lock cannot be made (Read-only file system)" in result.output
+    assert list(tmp_path.iterdir()) == [config]
 
 
 def test_tire_bottomed_marks_deflection_past_the_rim(write_config, tmp_path):

@@ -240,7 +240,12 @@ def sweep_to_file(
         ) from None
     except OSError as exc:
         _remove_folders(made)
-        raise SweepError(f"cannot lock {lock.path}: {exc.strerror or exc}") from None
+        # The lock is the first file made beside the output: where it cannot
+        # be made, neither can the output (a read-only or pseudo file system).
+        raise SweepError(
+            f"cannot write beside {output}: its lock file {lock.path.name} cannot be "
+            f"made ({exc.strerror or exc}); choose another --output"
+        ) from None
     refused = False
     try:
         report = _sweep_locked(
