@@ -63,6 +63,24 @@ def test_run_writes_history(tmp_path, suffix):
     assert not list(tmp_path.glob("*.tmp"))
 
 
+def test_run_replaces_a_history_but_not_a_sweeps_results(tmp_path):
+    config = tmp_path / "small.toml"
+    config.write_text("[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = [0.0, 1.0]\n")
+    sweep = tmp_path / "s.parquet"
+    assert invoke("sweep", config, "--output", sweep, "--quiet").exit_code == 0
+    results = sweep.read_bytes()
+    refused = invoke("run", "configs/baseline.toml", "--output", sweep)
+    assert refused.exit_code == 2
+    assert "holds the results of a sweep" in refused.output and "another file" in refused.output
+    assert sweep.read_bytes() == results
+    # A history, or a file that is not Parquet at all, is replaced as before.
+    history = tmp_path / "h.parquet"
+    history.write_bytes(b"not parquet")
+    for _ in range(2):
+        assert invoke("run", "configs/baseline.toml", "--output", history).exit_code == 0
+        assert "time" in pd.read_parquet(history).columns
+
+
 def test_check_prints_derived_values_and_grid():
     result = invoke("check", "configs/table3.toml")
     assert result.exit_code == 0, result.output

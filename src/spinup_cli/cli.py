@@ -91,6 +91,21 @@ def _writable_target(path, option, suffixes=None):
     return path
 
 
+def _holds_sweep_results(path):
+    """Whether ``path`` is the output of a sweep, a campaign or an analysis
+    (its metadata has the config hash a resume checks): hours of work that a
+    one-landing history would overwrite. A history, or a file
+    that is not readable Parquet, is not."""
+    if path.suffix.lower() != ".parquet" or not path.is_file():
+        return False
+    from .storage import read_metadata
+
+    try:
+        return "config_hash" in read_metadata(path)
+    except (OSError, ValueError):  # pyarrow's ArrowInvalid is a ValueError
+        return False
+
+
 CONFIG = click.argument(
     "config_path", metavar="CONFIG.toml", type=click.Path(dir_okay=False, path_type=Path)
 )
@@ -160,6 +175,11 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
                 raise BadInput(f"{option}: {exc}") from None
     if output is not None:
         output = _writable_target(output, "--output", (".parquet", ".csv"))
+        if _holds_sweep_results(output):
+            raise BadInput(
+                f"--output {output}: holds the results of a sweep, which a history "
+                "would replace; give another file, or remove this one first"
+            )
     from .landing import landing_kernel_cached, run_landing
     from .parameters import landing_model
 
