@@ -1,10 +1,18 @@
 """The abort flag and the kernel thread (cancel.py)."""
 
+import os
+import signal
 import threading
 
 import pytest
 
-from spinup_cli.cancel import AbortFlag, Interrupted, call_interruptibly, iterate_interruptibly
+from spinup_cli.cancel import (
+    AbortFlag,
+    Interrupted,
+    call_interruptibly,
+    deferred_signals,
+    iterate_interruptibly,
+)
 
 
 def test_items_come_in_order_and_errors_reach_the_consumer():
@@ -58,3 +66,32 @@ def test_a_call_returns_its_value_and_raises_its_error():
     assert call_interruptibly(divmod, AbortFlag(), 7, 2) == (3, 1)
     with pytest.raises(ZeroDivisionError):
         call_interruptibly(divmod, AbortFlag(), 7, 0)
+
+
+def test_deferred_signals_reach_their_handler_only_where_delivered():
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt(signum)
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        with deferred_signals() as deliver:
+            deliver()  # nothing came: nothing happens
+            os.kill(os.getpid(), signal.SIGTERM)
+            sum(range(100000))  # bytecodes, where the handler would have run
+            with pytest.raises(KeyboardInterrupt):
+                deliver()
+            deliver()  # delivered once
+        assert signal.getsignal(signal.SIGTERM) is interrupt
+        # Caught and not delivered inside: delivered on leaving.
+        with pytest.raises(KeyboardInterrupt):
+            with deferred_signals():
+                os.kill(os.getpid(), signal.SIGTERM)
+                sum(range(100000))
+        assert signal.getsignal(signal.SIGTERM) is interrupt
+        # Leaving on an exception of its own: that one, not the signal's.
+        with pytest.raises(ValueError):
+            with deferred_signals():
+                os.kill(os.getpid(), signal.SIGTERM)
+                raise ValueError
+    finally:
+        signal.signal(signal.SIGTERM, previous)

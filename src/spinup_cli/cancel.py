@@ -10,7 +10,9 @@ returns at its next step.
 """
 
 import queue
+import signal
 import threading
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -127,3 +129,41 @@ def iterate_interruptibly(items, abort, ahead=2):
         if not finished:
             abort.set()  # an early exit (an interrupt, the consumer gone) stops the producer
         thread.join(STOP_WAIT)
+
+
+@contextmanager
+def deferred_signals(signums=(signal.SIGINT, signal.SIGTERM)):
+    """Hold the Python handlers of these signals to the points the caller picks.
+
+    Yields ``deliver``: a call that runs the held handler (which raises
+    KeyboardInterrupt, typically) if one of the signals came meanwhile. A
+    handler runs between any two bytecodes of the main thread, also inside
+    ``concurrent.futures.wait`` while it takes its futures' locks one by one:
+    raised there, it leaves a lock taken that the thread finishing that future
+    then waits on forever, and the pool's shutdown on that thread (a sweep that
+    hangs on Ctrl-C instead of stopping). Only signals with a Python handler
+    are held; a signal caught and not yet delivered is delivered on leaving,
+    unless an exception is leaving already. Outside the main thread, where no
+    handler runs, nothing is held.
+    """
+    caught = []
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        for signum in signums:
+            handler = signal.getsignal(signum)
+            if callable(handler):
+                previous[signum] = handler
+                signal.signal(signum, lambda number, frame: caught.append(number))
+
+    def deliver():
+        if caught:
+            number = caught.pop(0)
+            caught.clear()
+            previous[number](number, None)
+
+    try:
+        yield deliver
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+    deliver()

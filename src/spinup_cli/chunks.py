@@ -22,7 +22,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, ThreadPoolE
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
-from .cancel import AbortFlag, iterate_interruptibly
+from .cancel import POLL, AbortFlag, deferred_signals, iterate_interruptibly
 from .core.types import DEFAULT_WIDTH
 from .landing import kernels_cached, solve_points
 from .landing import load_kernels as load_kernels_for
@@ -254,25 +254,30 @@ class LocalProcesses:
                 pending[executor.submit(solve, chunk)] = executor
 
         finished = False
-        try:
-            for executor in starts:
-                refill(executor)
-            while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for future in done:
-                    refill(pending.pop(future))
-                    yield future.result()
-            finished = True
-        finally:
-            # After the last chunk the processes exit in their own time while
-            # the caller finishes its file. Otherwise (an interrupt, a lost
-            # worker, the caller gone) nothing they compute is wanted: this
-            # process's thread stops at its next step, the processes are killed.
-            if not finished:
-                abort.set()
-                _kill_workers(there)
-            for executor in lanes:
-                executor.shutdown(wait=not finished, cancel_futures=True)
+        # Ctrl-C and SIGTERM take effect only where deliver() is called: raised
+        # inside the executors' code they could leave one of its locks taken
+        # and the shutdown below waiting forever (cancel.deferred_signals).
+        with deferred_signals() as deliver:
+            try:
+                for executor in starts:
+                    refill(executor)
+                while pending:
+                    done, _ = wait(pending, timeout=POLL, return_when=FIRST_COMPLETED)
+                    deliver()
+                    for future in done:
+                        refill(pending.pop(future))
+                        yield future.result()
+                finished = True
+            finally:
+                # After the last chunk the processes exit in their own time while
+                # the caller finishes its file. Otherwise (an interrupt, a lost
+                # worker, the caller gone) nothing they compute is wanted: this
+                # process's thread stops at its next step, the processes are killed.
+                if not finished:
+                    abort.set()
+                    _kill_workers(there)
+                for executor in lanes:
+                    executor.shutdown(wait=not finished, cancel_futures=True)
 
 
 def _kill_workers(executor):
