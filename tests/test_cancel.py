@@ -76,8 +76,7 @@ def test_deferred_signals_reach_their_handler_only_where_delivered():
     try:
         with deferred_signals() as deliver:
             deliver()  # nothing came: nothing happens
-            os.kill(os.getpid(), signal.SIGTERM)
-            sum(range(100000))  # bytecodes, where the handler would have run
+            os.kill(os.getpid(), signal.SIGTERM)  # unheld, its handler runs in here
             with pytest.raises(KeyboardInterrupt):
                 deliver()
             deliver()  # delivered once
@@ -86,7 +85,6 @@ def test_deferred_signals_reach_their_handler_only_where_delivered():
         with pytest.raises(KeyboardInterrupt):
             with deferred_signals():
                 os.kill(os.getpid(), signal.SIGTERM)
-                sum(range(100000))
         assert signal.getsignal(signal.SIGTERM) is interrupt
         # Leaving on an exception of its own: that one, not the signal's.
         with pytest.raises(ValueError):

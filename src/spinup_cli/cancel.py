@@ -157,7 +157,7 @@ def deferred_signals(signums=(signal.SIGINT, signal.SIGTERM)):
 
     def deliver():
         if caught:
-            number = caught.pop(0)
+            number = caught[0]
             caught.clear()
             previous[number](number, None)
 
