@@ -201,9 +201,12 @@ def analyze(frame, spec):
             with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
                 warnings.simplefilter("ignore")  # a constant output: NaN indices, said below
                 if spec.method == "sobol":
+                    # A Generator, not the int: SALib's Sobol' analysis reads a
+                    # seed of 0 as none and draws its bootstrap from the global
+                    # state. default_rng(seed) passes through it unchanged.
                     found = sobol.analyze(
                         problem, y[keep], calc_second_order=False, num_resamples=RESAMPLES,
-                        conf_level=CONFIDENCE, seed=spec.seed,
+                        conf_level=CONFIDENCE, seed=np.random.default_rng(spec.seed),
                     )  # fmt: skip
                 else:
                     found = morris.analyze(
