@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..physics.friction import steady_state_coefficient  # noqa: E402
-from ..plots import index_panel, panel_height  # noqa: E402
+from ..plots import index_panel, input_order, panel_height, spaced, suptitle  # noqa: E402
 from .analysis import SENSITIVITY_OUTPUTS, elasticity, pivot, quadratic_fit  # noqa: E402
 from .reference import TABLE3_WEAR  # noqa: E402
 
@@ -16,7 +16,8 @@ WINDOW = 0.2  # s of the spin-up shown in Figs. 6-8
 
 
 def _save(fig, path):
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:  # a figure laid out as it was made keeps that layout
+        fig.tight_layout()
     fig.savefig(path, format="png", dpi=120, metadata={"Software": None})  # no version stamp
     plt.close(fig)
 
@@ -142,26 +143,35 @@ OUTPUT_TITLES = {
 def sensitivity(cases, path):
     """Sobol' indices of configs/sensitivity.toml, a row per switch combination.
 
-    cases: title -> paper.analysis.sensitivity_case of its file.
+    cases: title -> paper.analysis.sensitivity_case of its file. Every panel
+    lists the inputs in the order of the report's table: ranked by the first
+    case's pre-spun / static ratio (its static wheel's where that has none).
     """
-    first = next(iter(cases.values()))["indices"]
+    first_case = next(iter(cases.values()))
+    first = first_case["indices"]
+    ranked = [first_case["outputs"]["ratio"]] if first_case["skids"] else []
+    order = input_order("sobol", [*ranked, first_case["outputs"]["static"]], first["inputs"])
     fig, axes = plt.subplots(
-        len(cases), 3, figsize=(15, panel_height(first) * len(cases)), squeeze=False
-    )
+        len(cases), 3, figsize=(15, panel_height(first) * len(cases)), squeeze=False,
+        sharey=True, layout="constrained",
+    )  # fmt: skip
+    spaced(fig)
     for row, (title, case) in zip(axes, cases.items(), strict=True):
         for ax, output in zip(row, SENSITIVITY_OUTPUTS, strict=True):
             heading = f"{title}: {OUTPUT_TITLES[output]}"
             if output == "static" or case["skids"]:
-                index_panel(ax, case["outputs"][output], "sobol", heading)
+                index_panel(ax, case["outputs"][output], case["indices"], order, title=heading)
             else:  # rounding's variance has indices too, and they mean nothing
                 ax.set_title(heading, fontsize=9)
                 ax.text(0.5, 0.5, f"no skid: wear at most {case['prespun_max']:.1g} N s\n"
                         "(rounding), so no indices", ha="center", va="center",
                         transform=ax.transAxes)  # fmt: skip
                 ax.set_axis_off()
+        row[0].set_ylabel("input")
     axes[0][0].legend(fontsize=8, frameon=False, loc="lower right")
-    fig.suptitle(
+    suptitle(
+        fig,
         f"Sobol' indices, every physical parameter, touchdown speed and sink rate ±20 % "
-        f"({first['samples']} Saltelli groups of {first['group']} landings)"
+        f"({first['samples']} Saltelli groups of {first['group']} landings)",
     )
     _save(fig, path)
