@@ -1,14 +1,17 @@
 """Statistics of a sweep or campaign file: what ``spinup summarize`` prints.
 
 A campaign (a ``landing`` column): per compare level, the landings, the
-failures, and for each result column its mean with a 95 % confidence
-interval (Student's t over the landings, which are independent draws for
-the random sampler and conservative for the quasi-random ones), sd and the
-5th, 50th, 95th and 99th percentiles; from the second level on, its mean
-wear relative to the first level's, with a 95 % interval from the paired
-landings (the delta method: the ratio of two means of the same landings).
+failures, the landings whose tire bottomed, and for each result column its
+mean with a 95 % confidence interval (Student's t over the landings, which
+are independent draws for the random sampler and conservative for the
+quasi-random ones), sd, the 5th, 50th, 95th and 99th percentiles and how many
+values it left out as missing (NaN in a landing that did not fail); from the
+second level on, its mean wear relative to the first level's, with a 95 %
+interval from the paired landings (the delta method: the ratio of two means
+of the same landings) and the number of pairs it rests on.
 A grid sweep: the range of each result column and where its extremes lie.
-A sensitivity analysis's file: as a campaign, and its indices.
+A sensitivity analysis's file: as a campaign, its indices, and a caveat: its
+rows are a design, not independent draws.
 """
 
 import json
@@ -16,21 +19,41 @@ import math
 
 import numpy as np
 
-RESULTS = (
-    "wear",
-    "wear_volume",
-    "rubber_mass",
-    "energy_wear_volume",
-    "energy_rubber_mass",
-    "spinup_time",
-    "peak_load",
-    "peak_friction",
-    "peak_drag",
-    "friction_energy",
-    "wheel_energy",
-)
+from .config import AXES
+from .landing import COLUMN_UNITS, column_kind
+
+# The result columns are the float columns of the sweep's one column list
+# (landing.COLUMN_UNITS), so that a column added there is summarized too. Left
+# out: the axes and initial_wheel_speed, which the inputs fix before the
+# landing runs; the step counts, status and tire_bottomed are not float (a
+# level counts its bottomed tires instead).
+GIVEN = (*AXES, "initial_wheel_speed")
+RESULTS = tuple(c for c in COLUMN_UNITS if column_kind(c) == "float" and c not in GIVEN)
 PERCENTILES = (5, 50, 95, 99)
 CONFIDENCE = 0.95
+
+# Why a column holds NaN in a landing that did not fail, where the docs say.
+MISSING_REASONS = {
+    "spinup_time": "the wheel had not spun up within [solver] duration; lengthen it to see when",
+}
+
+# A sensitivity analysis's rows, as SALib lays them out (docs/output.md).
+DESIGNS = {
+    "sobol": (
+        "SALib's Saltelli design for Sobol' indices: groups of D + 2 = {rows} rows "
+        "that share their A and B points"
+    ),
+    "morris": (
+        "SALib's Morris design: trajectories of D + 1 = {rows} rows, each one "
+        "input's step from the last"
+    ),
+}
+CAVEAT = (
+    "These rows are {design}, with each input spread over its range, not "
+    "independent draws of landings. The 95 % intervals and percentiles below treat "
+    "them as if they were: they are not confidence intervals of a random sample's "
+    "mean, only a description of the design's rows."
+)
 
 
 def _read(source):
@@ -54,17 +77,21 @@ def _t(n):
 
 
 def column_statistics(values):
-    """Mean with its 95 % interval, sd and percentiles of the finite values."""
+    """Mean with its 95 % interval, sd and percentiles of the finite values;
+    ``missing``: how many of ``values`` were not finite, and so left out."""
     values = np.asarray(values, dtype=np.float64)
-    values = values[np.isfinite(values)]
+    finite = np.isfinite(values)
+    missing = int(values.size - finite.sum())
+    values = values[finite]
     n = values.size
     if n == 0:
-        return {"n": 0}
+        return {"n": 0, "missing": missing}
     mean = float(values.mean())
     sd = float(values.std(ddof=1)) if n > 1 else math.nan
     half = _t(n) * sd / math.sqrt(n)
     out = {"n": n, "mean": mean, "ci95": [mean - half, mean + half], "sd": sd}
     out.update({f"p{p}": float(np.percentile(values, p)) for p in PERCENTILES})
+    out["missing"] = missing
     return out
 
 
@@ -73,6 +100,7 @@ def paired_ratio(numerator, denominator):
 
     The delta method: with ``R`` the ratio, ``d_i = x_i - R y_i`` has mean 0
     and the ratio's standard error is ``sd(d) / (sqrt(n) mean(y))``.
+    ``pairs``: the pairs with both values finite, the only ones it uses.
     """
     x = np.asarray(numerator, dtype=np.float64)
     y = np.asarray(denominator, dtype=np.float64)
@@ -87,10 +115,53 @@ def paired_ratio(numerator, denominator):
     return {"pairs": int(n), "ratio": ratio, "ci95": [ratio - half, ratio + half]}
 
 
+def _ratio_reason(relative, key, first):
+    """Why a paired ratio has no value or no interval, in words; None if it has both."""
+    if relative["pairs"] == 0:
+        return "no landing has a wear at both levels (each failed at one of them or both)"
+    if not math.isfinite(relative["ratio"]):
+        # paired_ratio's one other NaN: a zero denominator.
+        return (
+            f"the mean wear at {key} = {first} over the {relative['pairs']} paired landings "
+            "is 0, so there is no ratio to it"
+        )
+    if not all(map(math.isfinite, relative["ci95"])):
+        return "one pair gives no interval"
+    return None
+
+
+def _bottomed(rows):
+    """Rows whose tire bottomed (a failed landing's is false); None without the column."""
+    return int(rows["tire_bottomed"].sum()) if "tire_bottomed" in rows.columns else None
+
+
+def _sampled(frame):
+    """``(kind, its resolved table)``: "campaign" or "sensitivity" from the file's
+    metadata; ``(None, {})`` for a frame without it."""
+    resolved = json.loads(frame.attrs.get("spinup", {}).get("resolved", "{}"))
+    for kind in ("sensitivity", "campaign"):
+        if kind in resolved:
+            return kind, resolved[kind]
+    return None, {}
+
+
+def _caveat(spec, indices):
+    """What a sensitivity file's statistics are, and are not."""
+    indices = indices or {}
+    method = spec.get("method") or indices.get("method")
+    if method not in DESIGNS:
+        return CAVEAT.format(design="a sensitivity analysis's design")
+    inputs = len(spec.get("inputs") or indices.get("inputs") or {})
+    rows = indices.get("group", inputs + (2 if method == "sobol" else 1))
+    return CAVEAT.format(design=DESIGNS[method].format(rows=rows))
+
+
 def summarize(source):
     """Statistics of a sweep or campaign file (a path or a DataFrame), as a dict."""
     frame, units, axes, compare = _read(source)
-    results = [c for c in RESULTS if c in frame.columns]
+    kind, spec = _sampled(frame)
+    given = {*axes, *spec.get("inputs", {}), compare}
+    results = [c for c in RESULTS if c in frame.columns and c not in given]
     ok = frame["status"] == "ok"
     if "landing" not in frame.columns:
         return _grid_summary(frame, ok, results, axes, units)
@@ -105,6 +176,7 @@ def summarize(source):
             "level": _plain(level),
             "landings": int(rows["landing"].nunique()),
             "failures": int(len(rows) - len(good)),
+            "tire_bottomed": _bottomed(rows),
             "columns": {c: column_statistics(good[c]) for c in results},
         }
         wear = rows.set_index("landing")["wear"].where(ok[rows.index].to_numpy())
@@ -112,11 +184,17 @@ def summarize(source):
             first = wear
         else:
             paired = wear.to_frame("level").join(first.to_frame("first"), how="inner")
-            entry["wear_relative"] = paired_ratio(paired["level"], paired["first"])
+            relative = paired_ratio(paired["level"], paired["first"])
+            reason = _ratio_reason(relative, compare, summary["levels"][0]["level"])
+            if reason is not None:
+                relative["reason"] = reason
+            entry["wear_relative"] = relative
         summary["levels"].append(entry)
     indices = frame.attrs.get("spinup", {}).get("sensitivity")
     if indices is not None:  # a sensitivity analysis's file: its indices too
         summary["sensitivity"] = json.loads(indices)
+    if kind == "sensitivity" or indices is not None:
+        summary["caveat"] = _caveat(spec, summary.get("sensitivity"))
     return summary
 
 
@@ -134,8 +212,9 @@ def _grid_summary(frame, ok, results, axes, units):
     for name in results:
         values = good[name]
         finite = values[np.isfinite(values)]
+        missing = int(values.size - finite.size)
         if finite.empty:
-            columns[name] = {"n": 0}
+            columns[name] = {"n": 0, "missing": missing}
             continue
         low, high = finite.idxmin(), finite.idxmax()
         columns[name] = {
@@ -144,11 +223,13 @@ def _grid_summary(frame, ok, results, axes, units):
             "min_at": {a: _plain(frame.at[low, a]) for a in axes},
             "max": float(finite[high]),
             "max_at": {a: _plain(frame.at[high, a]) for a in axes},
+            "missing": missing,
         }
     return {
         "kind": "grid",
         "points": int(len(frame)),
         "failures": int((~ok).sum()),
+        "tire_bottomed": _bottomed(frame),
         "units": _units(units, results),
         "columns": columns,
     }
@@ -171,12 +252,73 @@ def strict_json(value):
     return value
 
 
+def _counts_line(count, noun, failures, bottomed):
+    """E.g. "40 landings, 2 failed, 16 with the tire bottomed on its rim."."""
+    line = f"{count} {noun}, {failures} failed"
+    if bottomed is not None:
+        line += f", {bottomed} with the tire bottomed on its rim (past the model's validity)"
+    return line + "."
+
+
+def _missing_lines(columns, failures):
+    """A line per result column that left values out as NaN: how many of how many, why.
+
+    The statistics' n alone would hide it: a spin-up time over the 4 landings
+    that spun up, of 2000, reads as the campaign's.
+    """
+    lines = []
+    for name, s in columns.items():
+        if not s.get("missing"):
+            continue
+        total = s["n"] + s["missing"]
+        of = f"{total} landings" + (" that did not fail" if failures else "")
+        why = MISSING_REASONS.get(name, "NaN in a landing that did not fail")
+        rest = f"its statistics are of the other {s['n']}" if s["n"] else "no statistics"
+        lines.append(f"- {name}: {s['missing']} of {of} left out as missing ({why}); {rest}.")
+    return ["", "Missing values:", "", *lines] if lines else []
+
+
+def _relative_lines(summary, entry):
+    """The mean wear relative to the first level's, and a warning where it
+    rests on only some of the landings, or why it has no value."""
+    key = summary["compare"]
+    first = summary["levels"][0]
+    relative = entry["wear_relative"]
+    head = f"Mean wear relative to {key} = {first['level']}: "
+    if math.isfinite(relative["ratio"]):
+        ci = relative["ci95"]
+        interval = (
+            f"95 % CI {ci[0]:.4g} to {ci[1]:.4g}"
+            if all(map(math.isfinite, ci))
+            else f"no 95 % CI: {relative['reason']}"
+        )
+        pairs = f"{relative['pairs']} paired landings"
+        lines = [f"{head}{relative['ratio']:.4g} ({interval}, {pairs})."]
+    else:
+        lines = [f"{head}none ({relative.get('reason', 'no ratio')})."]
+    landings = min(entry["landings"], first["landings"])
+    if relative["pairs"] < landings:
+        # Failed landings drop out of both levels: the ratio is then of a
+        # subset, which need not be like the whole campaign.
+        lines += [
+            "",
+            f"Warning: the ratio rests on {relative['pairs']} of {landings} landings, those "
+            f"with a wear at both levels ({first['failures']} failed at {key} = "
+            f"{first['level']}, {entry['failures']} at {key} = {entry['level']}); it is "
+            "the ratio over that subset, not over all the landings.",
+        ]
+    return lines
+
+
 def as_markdown(summary, title):
     """The summary as Markdown tables."""
     lines = [f"# {title}", ""]
     units = summary["units"]
     if summary["kind"] == "grid":
-        lines += [f"{summary['points']} points, {summary['failures']} failed.", ""]
+        counts = _counts_line(
+            summary["points"], "points", summary["failures"], summary.get("tire_bottomed")
+        )
+        lines += [counts, ""]
         lines += ["| column | min | at | max | at |", "|---|---|---|---|---|"]
         for name, stats in summary["columns"].items():
             if stats["n"]:
@@ -185,14 +327,19 @@ def as_markdown(summary, title):
                     f"| {name} [{units[name]}] | {stats['min']:.6g} | {where[0]} "
                     f"| {stats['max']:.6g} | {where[1]} |"
                 )
+        lines += _missing_lines(summary["columns"], summary["failures"])
         return "\n".join(lines) + "\n"
+    if "caveat" in summary:
+        lines += [f"Note: {summary['caveat']}", ""]
     key = summary["compare"]
     for entry in summary["levels"]:
         heading = "All landings" if key is None else f"{key} = {entry['level']}"
         lines += [
             f"## {heading}",
             "",
-            f"{entry['landings']} landings, {entry['failures']} failed.",
+            _counts_line(
+                entry["landings"], "landings", entry["failures"], entry.get("tire_bottomed")
+            ),
             "",
             "| column | n | mean | 95 % CI | sd | p5 | p50 | p95 | p99 |",
             "|---|---|---|---|---|---|---|---|---|",
@@ -204,15 +351,9 @@ def as_markdown(summary, title):
             cells.append(f"{s['ci95'][0]:.5g} to {s['ci95'][1]:.5g}")
             cells += [f"{s[k]:.5g}" for k in ("sd", "p5", "p50", "p95", "p99")]
             lines.append(f"| {name} [{units[name]}] | {s['n']} | " + " | ".join(cells) + " |")
-        relative = entry.get("wear_relative")
-        if relative:
-            first = summary["levels"][0]["level"]
-            lines += [
-                "",
-                f"Mean wear relative to {key} = {first}: {relative['ratio']:.4g} "
-                f"(95 % CI {relative['ci95'][0]:.4g} to {relative['ci95'][1]:.4g}, "
-                f"{relative['pairs']} paired landings).",
-            ]
+        lines += _missing_lines(entry["columns"], entry["failures"])
+        if "wear_relative" in entry:
+            lines += ["", *_relative_lines(summary, entry)]
         lines.append("")
     if "sensitivity" in summary:
         from .sensitivity import as_markdown as indices_markdown
