@@ -630,3 +630,56 @@ def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
     assert resumed.exit_code == 0
     assert "every chunk from its checkpoint" in resumed.output
     assert out.read_bytes() == clean_bytes(config, tmp_path)
+
+
+# 192 points: three chunks of 64 (the kernels' lanes), in one process.
+THREE_CHUNKS = {
+    "sweep": SMALL.replace("num = 5", "num = 4")
+    .replace("touchdown_speed = [70.0, 80.0, 90.0]", "touchdown_speed = [70.0, 75.0, 80.0, 85.0]")
+    .replace("sink_rate = [1.5, 2.5, 3.0]", "sink_rate = { start = 0.5, stop = 3.0, num = 12 }"),
+    "campaign": (
+        "[solver]\nmax_step = 2e-3\n[campaign]\nlandings = 64\n[campaign.inputs]\n"
+        'touchdown_speed = { distribution = "uniform", min = 70.0, max = 90.0 }\n'
+        "[campaign.compare]\nslip_ratio = [1.0, 0.5, 0.0]\n"
+    ),
+    "sensitivity": (
+        "[solver]\nmax_step = 2e-3\n[sensitivity]\nsamples = 64\nseed = 1\n[sensitivity.inputs]\n"
+        "touchdown_speed = { min = 70.0, max = 90.0 }\n"
+    ),
+}
+
+
+@pytest.mark.parametrize("kind", THREE_CHUNKS)
+def test_resume_says_how_many_chunks_it_reuses(write_config, tmp_path, monkeypatch, kind):
+    from spinup_cli import orchestration
+
+    config = write_config(THREE_CHUNKS[kind])
+    command = "sensitivity" if kind == "sensitivity" else "sweep"
+    out = tmp_path / "r.parquet"
+    partial = tmp_path / "r.parquet.partial"
+
+    class RenameRefused:
+        # The sweep stops after its last checkpoint, every chunk kept.
+        def __getattr__(self, name):
+            return getattr(os, name)
+
+        @staticmethod
+        def replace(source, target):
+            raise OSError(errno.EACCES, os.strerror(errno.EACCES), str(target))
+
+    monkeypatch.setattr(orchestration, "os", RenameRefused())
+    stopped = invoke(command, config, "--output", out, "--quiet")
+    assert stopped.exit_code == 3 and "3 of 3 chunks" in stopped.output, stopped.output
+    (middle,) = partial.glob("chunk-00000001-*.parquet")
+    middle.unlink()
+    quiet = invoke(command, config, "--output", out, "--resume", "--quiet")
+    assert quiet.exit_code == 3 and "resuming" not in quiet.output, quiet.output
+    monkeypatch.undo()
+    (middle,) = partial.glob("chunk-00000001-*.parquet")
+    middle.unlink()
+    resumed = invoke(command, config, "--output", out, "--resume")
+    assert resumed.exit_code == 0, resumed.output
+    assert "spinup: resuming: 2 of 3 chunks already done (128 of 192 points)" in resumed.stderr
+    clean = tmp_path / "clean.parquet"
+    assert invoke(command, config, "--output", clean, "--quiet").exit_code == 0
+    assert out.read_bytes() == clean.read_bytes()

@@ -305,6 +305,13 @@ def check(config_path, overrides, points):
 
     config = _load(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))
+    # What a campaign or an analysis varies is not read from its table: say so.
+    roles = {}
+    if config.sampled is not None:
+        kind = "[campaign]" if config.campaign is not None else "[sensitivity]"
+        roles = {name: f"an input of {kind}" for name in config.sampled.inputs}
+        if config.sampled.compare:
+            roles[config.sampled.compare[0]] = f"the compare key of {kind}"
     for table, values in config.resolved().items():
         if table in ("sweep", "grid_order"):
             continue
@@ -312,12 +319,15 @@ def check(config_path, overrides, points):
         for key, value in values.items():
             if f"{table}.{key}" in config.parameter_axes:
                 click.echo(f"  # {key}: a parameter axis of [sweep]")
+            elif f"{table}.{key}" in roles:
+                click.echo(f"  # {key}: {roles[f'{table}.{key}']}")
             elif value is None:
                 click.echo(f"  # {key}: not set")
             else:
                 click.echo(f"  {key} = {_toml_value(value)}")
-    click.echo("[derived]")
-    for key, value in derived_values(config).items():
+    point, where = _derived_point(config)
+    click.echo(f"[derived] {where}: {_point_text(point)}")
+    for key, value in derived_values(_at_point(config, point)).items():
         click.echo(f"  {key} = {value:.6g} {DERIVED_UNITS[key]}")
     grid = grid_of(config)
     if config.sensitivity is not None:
@@ -338,8 +348,9 @@ def check(config_path, overrides, points):
     click.echo(f"[cost] run time: {estimate}")
     size = grid.size * row_bytes(output_columns(config))
     click.echo(f"[cost] output: at most {_size(size)} ({grid.size} rows, before compression)")
-    # A campaign's loads scatter with its inputs: its rows say which bottomed.
-    for warning in validity_warnings(config) if config.sampled is None else ():
+    # A grid's worst corner is its axes'; a campaign's or an analysis's, its inputs'.
+    bottoming = validity_warnings(config) if config.sampled is None else _corner_warnings(config)
+    for warning in (*bottoming, *_campaign_warnings(config)):
         _say(f"warning: {warning}")
     if config.sensitivity is not None:
         from importlib.util import find_spec
@@ -350,6 +361,243 @@ def check(config_path, overrides, points):
             _say(f"warning: {warning}")
         if find_spec("SALib") is None:
             _say(f"warning: SALib is not installed; spinup sensitivity needs it: {INSTALL}")
+
+
+# An end of a continuous input that no min or max bounds is reached by no
+# landing (a normal's infinities, a lognormal's or a Weibull's 0 and infinity):
+# the worst corner takes it at this quantile, or at 1 less it, and says so.
+FAR_QUANTILE = 0.001
+
+
+def _quantile(distribution, q):
+    """The ``q`` quantile of a continuous input after its truncation (0 < q < 1).
+
+    In the standard library alone, from the closed forms of
+    :meth:`spinup_cli.campaign.Distribution.ppf`, so that check imports no scipy.
+    """
+    from statistics import NormalDist
+
+    get = distribution.get
+    low, high = distribution.window()
+    p = low + q * (high - low)
+    if distribution.kind == "normal":
+        return NormalDist(get("mean"), get("sd")).inv_cdf(p)
+    if distribution.kind == "lognormal":
+        return get("median") * math.exp(get("sigma") * NormalDist().inv_cdf(p))
+    if distribution.kind == "weibull":
+        return get("scale") * (-math.log1p(-p)) ** (1.0 / get("shape"))
+    low, high = get("min"), get("max")
+    if distribution.kind == "uniform":
+        return low + p * (high - low)
+    mode = get("mode")  # triangular
+    if p < (mode - low) / (high - low):
+        return low + math.sqrt(p * (high - low) * (mode - low))
+    return high - math.sqrt((1.0 - p) * (high - low) * (high - mode))
+
+
+def _reach(value):
+    """The values an input's worst corner chooses from, and which of them are
+    far quantiles: ``(values, far)``, far a dict value -> its quantile.
+
+    value: a [campaign.inputs] value (a number, or a Distribution), a compare
+    key's levels (a tuple) or a [sensitivity] range (a pair, also a tuple).
+    A continuous distribution reaches from its lowest to its highest value
+    after truncation, its min and max; an end that neither bounds is its
+    :data:`FAR_QUANTILE` (or 1 less it) quantile of the truncated
+    distribution. A choice reaches the values it draws with a weight above 0,
+    an empirical input its file's smallest and largest value.
+    """
+    from .campaign import Distribution
+
+    if isinstance(value, tuple):
+        return value, {}
+    if not isinstance(value, Distribution):
+        return (value,), {}
+    if value.kind == "choice":
+        weights = value.weights or (1.0,) * len(value.values)
+        return tuple(v for v, w in zip(value.values, weights, strict=True) if w > 0), {}
+    if value.kind == "empirical":
+        values = sorted(value.values)
+        return (values[0], values[-1]), {}
+    if value.kind in ("uniform", "triangular"):
+        return (value.get("min"), value.get("max")), {}
+    ends, far = [], {}
+    for side, q in (("min", FAR_QUANTILE), ("max", 1.0 - FAR_QUANTILE)):
+        end = value.get(side)
+        if end is None:
+            end = _quantile(value, q)
+            far[end] = q
+        elif side == "min" and value.kind != "normal":
+            end = max(end, 0.0)  # a lognormal or Weibull starts at 0, whatever min says
+        ends.append(end)
+    return tuple(ends), far
+
+
+def _median(value):
+    """An input's value at its median landing.
+
+    A continuous input's median after truncation; a choice of numbers the
+    value at half its weight, in increasing order, of names its most likely
+    one; an empirical input its file's median (the lower one of an even
+    count, a value of the file).
+    """
+    from .campaign import Distribution
+
+    if not isinstance(value, Distribution):
+        return value
+    if value.kind == "choice":
+        weights = value.weights or (1.0,) * len(value.values)
+        pairs = list(zip(value.values, weights, strict=True))
+        if not all(isinstance(v, numbers.Number) for v in value.values):
+            return max(pairs, key=lambda pair: pair[1])[0]
+        total, running = math.fsum(weights), 0.0
+        for number, weight in sorted(pairs):
+            running += weight
+            if running >= total / 2:
+                return number
+    if value.kind == "empirical":
+        values = sorted(value.values)
+        return values[(len(values) - 1) // 2]
+    return _quantile(value, 0.5)
+
+
+def _derived_point(config):
+    """Where [derived] is evaluated, and that point in words: ``(point, where)``.
+
+    point: the landing axes, and a grid's parameter axes or a campaign's or an
+    analysis's inputs and compare key, name -> value. A grid's is its
+    [landing] point, its parameter axes at their tables' values; a
+    campaign's its median landing, an analysis's the middle of its ranges;
+    either at its compare key's first level, the level the others are
+    compared with.
+    """
+    from .grid import AXIS_NAMES
+
+    point = {name: getattr(config.landing, name) for name in AXIS_NAMES}
+    spec = config.sampled
+    if spec is None:
+        from .parameters import parameter_values
+
+        values = parameter_values(config)
+        point.update((name, values[name]) for name in config.parameter_axes)
+        return point, "at the [landing] point" + (
+            " (each parameter axis at its table's value)" if config.parameter_axes else ""
+        )
+    if config.campaign is not None:
+        point.update((name, _median(value)) for name, value in spec.inputs.items())
+        where = "at the campaign's median landing (each input at its median"
+    else:
+        point.update((name, (low + high) / 2) for name, (low, high) in spec.inputs.items())
+        where = "at the centre of the analysis (each input at the middle of its range"
+    if spec.compare:
+        key, levels = spec.compare
+        point[key] = levels[0]
+        where += f", {key} at its first compare level"
+    return point, where + ")"
+
+
+def _named(name, value):
+    """``name = value unit``, as check writes a point's coordinate."""
+    from .landing import column_unit
+
+    unit = column_unit(name)
+    return f"{name} = {_axis_value(value)}{'' if unit in ('-', '') else ' ' + unit}"
+
+
+def _point_text(point):
+    return ", ".join(_named(name, value) for name, value in point.items())
+
+
+def _at_point(config, point):
+    """The config with each name of ``point`` (a landing axis or a dotted
+    parameter) set to its value, unvalidated: the values are a campaign's or an
+    analysis's, each validated where it was read."""
+    tables = {}
+    for name, value in point.items():
+        table, _, key = name.rpartition(".")
+        tables.setdefault(table or "landing", {})[key] = value
+    changed = {
+        table: getattr(config, table).model_copy(update=keys) for table, keys in tables.items()
+    }
+    return config.model_copy(update=changed)
+
+
+class _Corners:
+    """A campaign's or an analysis's config as a grid of its inputs' ends.
+
+    What :func:`spinup_cli.parameters.validity_warnings` reads of a config
+    (its tables, ``parameter_axes`` and ``axis``), with each input and the
+    compare key an axis of the values it reaches (:func:`_reach`): the grid's
+    worst corner is then the campaign's.
+    """
+
+    def __init__(self, config, reach):
+        self._config, self._reach = config, reach
+
+    def __getattr__(self, name):
+        return getattr(self._config, name)
+
+    @property
+    def parameter_axes(self):
+        from .config import AXES
+
+        return {name: values for name, values in self._reach.items() if name not in AXES}
+
+    def axis(self, name):
+        return self._reach.get(name) or self._config.axis(name)
+
+
+def _corner_warnings(config):
+    """Sentences on a campaign or analysis whose worst corner bottoms the tire:
+    the grid's :func:`~spinup_cli.parameters.validity_warnings` over the
+    values its inputs and compare key reach, saying which ends of the corner
+    are far quantiles rather than bounds."""
+    from .parameters import _WORST_END, validity_warnings
+
+    spec = config.sampled
+    kind = "campaign" if config.campaign is not None else "analysis"
+    given = {**spec.inputs, **dict([spec.compare] if spec.compare else [])}
+    reach, quantiles = {}, []
+    for name, value in given.items():
+        reach[name], far = _reach(value)
+        # The end validity_warnings takes: the largest sink rate, each
+        # parameter's worst end; other inputs do not load the tire.
+        worst = max if name == "sink_rate" else _WORST_END.get(name)
+        if worst is not None and worst(reach[name]) in far:
+            end = worst(reach[name])
+            side = "max" if worst is max else "min"
+            quantiles.append(
+                f"{_named(name, end)} is its {far[end]:.1%} quantile: no {side} bounds it"
+            )
+    note = f" ({'; '.join(quantiles)})" if quantiles else ""
+    return [
+        f"at the {kind}'s worst corner{note}, {warning}"
+        for warning in validity_warnings(_Corners(config, reach))
+    ]
+
+
+def _campaign_warnings(config):
+    """Sentences on a campaign whose landings are all one landing: no input
+    that takes more than one value."""
+    spec = config.campaign
+    if spec is None or any(len(set(_reach(v)[0])) > 1 for v in spec.inputs.values()):
+        return []
+    what = (
+        "has no [campaign.inputs]"
+        if not spec.inputs
+        else "samples none of its inputs (each takes one value)"
+    )
+    fix = "give an input of [campaign.inputs] a distribution to sample landings"
+    if spec.compare:
+        key, levels = spec.compare
+        return [
+            f"[campaign] {what}: at each of the {len(levels)} levels of {key}, its "
+            f"{spec.landings} landings are one landing run {spec.landings} times; {fix}"
+        ]
+    return [
+        f"[campaign] {what}: its {spec.landings} landings are one landing run "
+        f"{spec.landings} times; {fix}"
+    ]
 
 
 def _echo_points(grid, points):
@@ -522,6 +770,8 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
             f"{config_path}: [sweep] is missing; add it with the axes to sweep "
             "(or a [campaign] of sampled landings)"
         )
+    for warning in _campaign_warnings(config):
+        _say(f"warning: {warning}")
     report = _run_sweep(config, config_path, output, backend, resume, force, quiet)
     _report(report, quiet)
     if report.failures:
@@ -558,6 +808,7 @@ def _run_sweep(config, config_path, output, backend, resume, force, quiet, annot
                 backend=backend,
                 log=_say,
                 annotate=annotate,
+                quiet=quiet,
             )
     except SweepError as exc:
         raise BadInput(str(exc)) from None
@@ -866,8 +1117,8 @@ def plot(data_path, output, value, conditions):
     """A quick-look figure of a sweep, campaign or analysis file, or a `spinup run` history.
 
     A sweep: one varying axis as lines, two as a heatmap, three as heatmaps
-    side by side over the slowest (up to 12; else --where). A campaign: the
-    histogram of --value per compare level. A sensitivity analysis: its
+    over the slowest, in rows of up to 4 (up to 12; else --where). A campaign:
+    the histogram of --value per compare level. A sensitivity analysis: its
     indices as bars, a panel per output (--value: that output's only). A
     history: the paper's Figs. 6-8, loads, slip and friction, wheel speed
     against time.
@@ -901,20 +1152,25 @@ def plot(data_path, output, value, conditions):
                 outputs = ", ".join(dict.fromkeys(e["output"] for e in indices["results"]))
                 raise BadInput(f"--value {value}: not an output of this analysis; it has {outputs}")
             indices["results"] = chosen
-        plots.save(plots.sensitivity_figure(indices), output)
+        plots.save(plots.sensitivity_figure(indices, units), output)
         return
     if "landing" in frame.columns:  # a campaign: its distributions, per compare level
-        if value not in frame.columns or frame[value].dtype.kind not in "fiu":
-            raise BadInput(f"--value {value}: not a number column of this campaign")
+        # The landing's index and the compare key are what the histograms are drawn over.
+        plottable = plots.value_columns(frame, ("landing", compare))
+        if value not in plottable:
+            raise BadInput(
+                f"--value {value}: not a number column of this campaign; "
+                f"plottable: {', '.join(plottable)}"
+            )
         if conditions:
             raise BadInput("--where is for grid sweeps; a campaign is plotted per compare level")
         plots.save(plots.campaign_figure(frame, value, compare, units), output)
         return
-    if value not in frame.columns or value in axes:
-        numeric = [c for c in frame.columns if c not in axes and frame[c].dtype.kind in "fiu"]
-        raise BadInput(f"--value {value}: not a result column; have {', '.join(numeric)}")
-    if frame[value].dtype.kind not in "fiub":
-        raise BadInput(f"--value {value}: not a number column")
+    plottable = plots.value_columns(frame, axes)
+    if value not in plottable:
+        why = "not a number column" if value in frame.columns else "not a result column"
+        why = "an axis, not a result column" if value in axes else why
+        raise BadInput(f"--value {value}: {why}; plottable: {', '.join(plottable)}")
     frame, fixed = _where(frame, axes, conditions)
     varying = [a for a in axes if a not in fixed and frame[a].nunique() > 1]
     fixed.update({a: frame[a].iloc[0] for a in axes if a not in fixed and a not in varying})

@@ -207,12 +207,15 @@ def sweep_to_file(
     backend=None,
     log=None,
     annotate=None,
+    quiet=False,
 ):
     """Run a config's grid into one Parquet file; return a :class:`SweepReport`.
 
     config: a :class:`~spinup_cli.config.Config` or the path of a TOML file.
     backend: where the chunks run (default ``LocalProcesses()``, 2 workers).
     log: a function taking one line for stderr (default: printed there).
+    quiet: leave out the lines that only say how the sweep goes (how much a
+    resume takes from its checkpoints); what needs attention is still logged.
     annotate: called with the complete file's path (also when --resume finds
     it complete), still under its lock; the ``spinup.*`` metadata it returns
     (str -> str, or None for none) is added to the file (a sensitivity
@@ -249,7 +252,15 @@ def sweep_to_file(
     refused = False
     try:
         report = _sweep_locked(
-            config, output, resume, force, progress or Silent(), backend, log or _stderr, started
+            config,
+            output,
+            resume,
+            force,
+            progress or Silent(),
+            backend,
+            log or _stderr,
+            started,
+            quiet,
         )
         extra = annotate(output) if annotate is not None else None
         if extra:
@@ -272,7 +283,7 @@ def _remove_folders(made):
             return
 
 
-def _sweep_locked(config, output, resume, force, progress, backend, log, started):
+def _sweep_locked(config, output, resume, force, progress, backend, log, started, quiet=False):
     grid = grid_of(config)
     plan = ChunkPlan.for_grid(grid)
     checkpoints, complete = _prepare(config, output, plan, resume, force)
@@ -302,6 +313,12 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
         done, damaged = checkpoints.verify(plan.size) if resumed else (set(), [])
         for chunk, reason in damaged:
             log(f"the checkpoint of chunk {chunk} is damaged ({reason}); it is recomputed")
+        if resumed and not quiet:
+            # What the resume saves, before the progress of what is left.
+            log(
+                f"resuming: {len(done)} of {plan.count} chunks already done "
+                f"({sum(plan.size(c) for c in done)} of {plan.points} points)"
+            )
         checkpoints.start(_manifest(config, plan))
         problem = Problem.from_config(config)
         compiling = backend.needs_compile(problem)
