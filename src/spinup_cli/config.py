@@ -15,6 +15,7 @@ import hashlib
 import itertools
 import json
 import math
+import os
 import re
 import tomllib
 from dataclasses import dataclass
@@ -344,8 +345,8 @@ class Config(_Table):
             raise ValueError(
                 f"tire.vertical_stiffness: the static load m g / n = {load:.4g} N "
                 "(aircraft.mass, gravity, main_gear_wheels) flattens the tire to a rolling "
-                f"radius of {radius:.3g} m; raise tire.vertical_stiffness or tire.radius, or "
-                "check the aircraft"
+                f"radius of {radius:.3g} m, where R - delta/3 must stay > 0; raise "
+                "tire.vertical_stiffness or tire.radius, or check the aircraft"
             )
         if self.wheel.inertia is None and self.tire.mass + self.rim.mass <= 0:
             raise ValueError("wheel.inertia: tire and rim have no mass; give [wheel] inertia")
@@ -468,6 +469,27 @@ def _unknown_key(table, key):
     )
 
 
+def _set_of(given, name, deeper=False):
+    """The ``--set`` that gave dotted ``name`` (or a table above it): ``(its
+    dotted name, the --set as written)``, or None when the file did.
+
+    deeper: also one that gave a key below ``name`` (an unknown table that
+    only a --set could have written).
+    """
+    if not given:
+        return None
+    parts = name.split(".")
+    for end in range(len(parts), 0, -1):
+        above = ".".join(parts[:end])
+        if above in given:
+            return above, given[above]
+    if deeper:
+        below = next((set_ for set_ in given if set_.startswith(f"{name}.")), None)
+        if below is not None:
+            return below, given[below]
+    return None
+
+
 def _describe(error, text, source, overrides=None):
     loc = [str(part) for part in error["loc"]]
     table, key = (loc[0], loc[1] if len(loc) > 1 else None) if loc else (None, None)
@@ -489,8 +511,15 @@ def _describe(error, text, source, overrides=None):
         else:  # a key of the table in error, or (at the top level) a table
             table, key = (table, first) if table else (first, None)
     name = ".".join(part for part in (table, key) if part)
-    if overrides and name in overrides:
-        return ConfigError(f"--set {overrides[name]}", None, message)
+    setting = _set_of(overrides, name, deeper=error["type"] == "extra_forbidden")
+    if setting is None and not error["loc"] and overrides:
+        # A check across tables (the tire against its rim, the static load
+        # against the tire) fails where a --set changed one of its keys: the
+        # file's line of the key it is reported at may hold a valid value.
+        keys = _CHECKED_TOGETHER.get(name, ())
+        setting = next(((n, o) for n, o in overrides.items() if n in keys), None)
+    if setting is not None:
+        return ConfigError(f"--set {setting[1]}", None if setting[0] == name else name, message)
     line = _find_line(text, table, key) if table else None
     if line is None and table and key:
         line = _find_line(text, table, None)
@@ -543,6 +572,15 @@ _CROSS_CHECKED = (
     "rim.radius",
     "rim.mass",
 )
+# The keys of each check across tables, by the key it is reported at.
+_CHECKED_TOGETHER = {
+    "tire.radius": ("tire.radius", "rim.radius"),
+    "tire.vertical_stiffness": (
+        "aircraft.mass", "aircraft.gravity", "aircraft.main_gear_wheels", "tire.radius",
+        "tire.vertical_stiffness",
+    ),
+    "wheel.inertia": ("tire.mass", "rim.mass", "wheel.inertia"),
+}  # fmt: skip
 _LANDING_TABLES = ("landing", "sweep")
 
 
@@ -626,34 +664,72 @@ def _parameter_axes(parameters, data, text, source, given):
     return axes
 
 
-def _check_corners(config, data, axes, text, source, table="sweep"):
-    """Validate the whole config at every corner of its parameter axes (or an
-    analysis's input ranges), and that a whole grid, parameter axes
-    included, can be indexed."""
-    crossed = [name for name in axes if name in _CROSS_CHECKED]
-    corners = itertools.product(*(axis_extremes(axes[name]) for name in crossed))
-    for corner in corners if crossed else ():
-        values = dict(zip(crossed, corner, strict=True))
-        tables = {name.partition(".")[0] for name in values}
-        changed = {table: dict(data.get(table) or {}) for table in tables}
-        for name, value in values.items():
+def _check_corners(data, ends, blame):
+    """Validate the whole config at every corner of the values its rows take.
+
+    ends: dotted name -> its ends, each ``(value, words)``: a grid axis's
+    smallest and largest value, the support of a campaign input's
+    distribution (after truncation), an analysis input's range, the levels of
+    a compare key; one end for a value that does not vary. Each check across
+    keys is monotonic in each of :data:`_CROSS_CHECKED` (the tire against its
+    rim, the static load against the tire), so a config valid at every corner
+    is valid inside. blame(names, message) gives the ConfigError of a corner
+    that fails, ``names`` the keys that make it fail: those whose other end
+    would mend it (all of them, where none alone would).
+    """
+    crossed = [name for name in ends if name in _CROSS_CHECKED]
+
+    def error_at(corner):
+        changed = {}
+        for name, (value, _) in zip(crossed, corner, strict=True):
             table, _, key = name.partition(".")
-            changed[table][key] = value
+            changed.setdefault(table, dict(data.get(table) or {}))[key] = value
         try:
             Config.model_validate({**data, **changed})
         except ValidationError as exc:
-            at = ", ".join(f"{name} = {value:g}" for name, value in values.items())
-            message = _describe(exc.errors()[0], "", source).message
-            line = _find_line(text, table, None)
-            raise ConfigError(source, table, f"at {at}: {message}", line) from None
-    if table != "sweep":
-        return
-    points = math.prod(len(v) for v in axes.values()) * math.prod(
-        len(config.axis(name)) for name in AXES
-    )
+            return _describe(exc.errors()[0], "", "").message
+        return None
+
+    for corner in itertools.product(*(ends[name] for name in crossed)) if crossed else ():
+        message = error_at(corner)
+        if message is None:
+            continue
+        causes = [
+            i
+            for i, name in enumerate(crossed)
+            if any(
+                error_at((*corner[:i], end, *corner[i + 1 :])) is None
+                for end in ends[name]
+                if end != corner[i]
+            )
+        ] or range(len(crossed))
+        at = ", ".join(corner[i][1] for i in causes)
+        raise blame([crossed[i] for i in causes], f"at {at}: {message}")
+
+
+def _extremes(name, values):
+    """The ends of a list of values (or a range) for :func:`_check_corners`."""
+    low, high = axis_extremes(values)
+    return [(low, f"{name} = {low:g}")] + ([(high, f"{name} = {high:g}")] if high != low else [])
+
+
+def _check_grid(config, data, axes, text, source, given):
+    """A grid valid at every corner of its parameter axes, and small enough
+    to be indexed, its parameter axes included."""
+    fail = _table_errors(text, source, "sweep", given)
+
+    def blame(names, message):
+        if len(names) == 1:
+            return fail(f'sweep."{names[0]}"', message, "sweep", names[0])
+        setting = next((f"sweep.{n}" for n in names if f"sweep.{n}" in given), None)
+        return fail(setting or "sweep", message)
+
+    crossed = {name: values for name, values in axes.items() if name in _CROSS_CHECKED}
+    _check_corners(data, {name: _extremes(name, values) for name, values in crossed.items()}, blame)
+    shape = [len(v) for v in axes.values()] + [len(config.axis(name)) for name in AXES]
+    points = math.prod(shape)
     if points > MAX_POINTS:
-        raise ConfigError(
-            source,
+        raise fail(
             "sweep",
             f"the grid has {points:.3g} points, more than can be indexed ({MAX_POINTS:.3g}); "
             "make its axes shorter",
@@ -740,16 +816,25 @@ def _distribution(name, spec, check, base):
     """A validated campaign.Distribution from its TOML table."""
     from .campaign import Distribution
 
-    kind = spec.get("distribution")
+    if "distribution" not in spec:
+        near = difflib.get_close_matches("distribution", list(spec), n=1, cutoff=0.6)
+        hint = f" ({near[0]!r} looks like a typo of it)" if near else ""
+        raise ValueError(
+            f"the key distribution is missing{hint}: give distribution = one of "
+            f"{', '.join(DISTRIBUTIONS)}, with its parameters"
+        )
+    kind = spec["distribution"]
     if kind not in DISTRIBUTIONS:
         raise ValueError(f"distribution must be one of {', '.join(DISTRIBUTIONS)}, got {kind!r}")
     required, optional = DISTRIBUTIONS[kind]
-    given = set(spec) - {"distribution"}
-    unknown = given - set(required) - set(optional)
+    takes = (*required, *optional)
+    unknown = [key for key in spec if key != "distribution" and key not in takes]
     if unknown:
+        near = difflib.get_close_matches(unknown[0], takes, n=1, cutoff=0.6)
+        hint = f"; did you mean {near[0]!r}?" if near else ""
         raise ValueError(
-            f"a {kind} distribution takes {', '.join((*required, *optional))}; "
-            f"unknown: {', '.join(sorted(unknown))}"
+            f"a {kind} distribution takes {', '.join(takes)}; "
+            f"unknown: {', '.join(sorted(unknown))}{hint}"
         )
     missing = [key for key in required if key not in spec]
     if missing:
@@ -821,13 +906,18 @@ def _empirical_values(spec, base):
             import csv
 
             with path.open(newline="") as handle:
-                rows = list(csv.DictReader(handle))
-            names = list(rows[0]) if rows else []
+                reader = csv.DictReader(handle)
+                rows = list(reader)
+                names = list(reader.fieldnames or [])
             column = [row[spec["column"]] for row in rows] if spec["column"] in names else None
     except (OSError, ValueError) as exc:
         raise ValueError(f"cannot read {path}: {exc}") from None
+    if not names:
+        raise ValueError(f"{path} is empty: no header, no rows")
     if column is None:
         raise ValueError(f"{path} has no column {spec['column']!r}; it has {', '.join(names)}")
+    if len(column) == 0:
+        raise ValueError(f"{path} has no rows, only its header: give it the values to resample")
     try:
         values = np.asarray(column, dtype=np.float64)
     except ValueError:
@@ -837,10 +927,19 @@ def _empirical_values(spec, base):
     return values
 
 
-def _table_errors(text, source, table):
-    """fail(where, message, section=table, key=None): a ConfigError at a key's line."""
+def _table_errors(text, source, table, given=None):
+    """fail(where, message, section=table, key=None): a ConfigError at a key's
+    line, or naming the ``--set`` that gave the key (``given``: dotted name ->
+    the --set, from :func:`apply_overrides`), since the file's line does not
+    hold the value in error."""
 
     def fail(where, message, section=table, key=None):
+        name = where.replace('"', "")
+        setting = _set_of(given, name)
+        if setting is not None:
+            return ConfigError(
+                f"--set {setting[1]}", None if setting[0] == name else where, message
+            )
         line = _find_line(text, section, None) if key is None else _key_line(text, section, key)
         return ConfigError(source, where, message, line)
 
@@ -850,19 +949,30 @@ def _table_errors(text, source, table):
 def _whole_number(raw, table, key, least, default, fail):
     """A whole number >= ``least`` at ``raw[key]`` (``default`` if absent; None: required)."""
     value = raw.get(key, default)
+    if value is None:
+        raise fail(f"{table}.{key}", f"is missing: give it, a whole number >= {least}")
     if isinstance(value, bool) or not isinstance(value, int) or value < least:
         raise fail(f"{table}.{key}", f"must be a whole number >= {least}, got {value!r}", key=key)
     return value
 
 
 def _refuse_unknown(raw, table, valid, fail):
-    unknown = sorted(set(raw) - set(valid))
-    if unknown:
-        raise fail(
-            f"{table}.{unknown[0]}",
-            f"unknown key in [{table}]; valid: {', '.join(valid)}",
-            key=unknown[0],
-        )
+    """Refuse a key of [table] not in ``valid``, naming the nearest valid one."""
+    unknown = [key for key in raw if key not in valid]
+    if not unknown:
+        return
+    key = unknown[0]
+    head, dot, rest = key.partition(".")
+    if dot and head in valid:  # a quoted "inputs.x": one key, not x in [table.inputs]
+        hint = f"write {rest!r} in [{table}.{head}]; "
+    else:
+        near = difflib.get_close_matches(key, list(valid), n=1, cutoff=0.6)
+        hint = f"did you mean {near[0]!r}? " if near else ""
+    raise fail(
+        f"{table}.{key}",
+        f"unknown key in [{table}]; {hint}valid: {', '.join(valid)} (see {DOCS})",
+        key=key,
+    )
 
 
 def _compare(raw_compare, table, inputs, data, text, source, fail):
@@ -894,11 +1004,11 @@ def _compare(raw_compare, table, inputs, data, text, source, fail):
     return (key, levels)
 
 
-def _campaign(raw, data, text, source, given):
+def _campaign(raw, config, data, text, source, given):
     """Validate [campaign] into a :class:`CampaignSpec`; raise ConfigError."""
     if not isinstance(raw, dict):
         raise ConfigError(source, "campaign", "must be a table", _find_line(text, "campaign", None))
-    fail = _table_errors(text, source, "campaign")
+    fail = _table_errors(text, source, "campaign", given)
     _refuse_unknown(raw, "campaign", ("landings", "seed", "sampler", "inputs", "compare"), fail)
     landings = _whole_number(raw, "campaign", "landings", 1, None, fail)
     seed = _whole_number(raw, "campaign", "seed", 0, 0, fail)
@@ -916,6 +1026,8 @@ def _campaign(raw, data, text, source, given):
         where = f'campaign.inputs."{name}"'
         if name not in AXES and name not in PARAMETERS:
             raise fail(where, _not_sweepable(name), "campaign.inputs", name)
+        if name in inputs:
+            raise fail(where, "given twice; give each input once", "campaign.inputs", name)
         check = _key_check(name, data, text, source)
         try:
             if isinstance(spec, dict):
@@ -925,7 +1037,124 @@ def _campaign(raw, data, text, source, given):
         except ValueError as exc:
             raise fail(where, str(exc), "campaign.inputs", name) from None
     compare = _compare(raw.get("compare"), "campaign", inputs, data, text, source, fail)
+    ends = {name: _input_ends(name, value) for name, value in inputs.items()}
+    _check_sampled(data, ends, compare, "campaign", fail, given)
+    levels = len(compare[1]) if compare else 1
+    _check_rows(
+        f"{landings} landings", landings * levels, levels, _table_width(config, inputs, compare),
+        "campaign.landings", "spinup summarize", fail,
+    )  # fmt: skip
     return CampaignSpec(landings, seed, sampler, inputs, compare)
+
+
+_FAR = 1e300  # where an unbounded distribution's end is checked: any value beyond is as bad
+
+
+def _input_ends(name, value):
+    """The ends of a campaign input for :func:`_check_corners`: its fixed value,
+    or the support of its distribution after truncation (choice and empirical:
+    their smallest and largest values). An end the distribution only tends to
+    (infinity, a lognormal's or a Weibull's 0) is checked at a value that far."""
+    from .campaign import Distribution
+
+    if name not in _CROSS_CHECKED:
+        return []  # not checked across keys: its own table's check is enough
+    if not isinstance(value, Distribution):
+        return [(value, f"{name} = {value:g} (fixed)")]
+    if value.kind in ("choice", "empirical"):
+        what = "its {} choice" if value.kind == "choice" else "the {} value in its file"
+        low, high = (v.item() if hasattr(v, "item") else v for v in axis_extremes(value.values))
+        ends = [(low, f"{name} = {low:g} ({what.format('smallest')})")]
+        return ends + (
+            [(high, f"{name} = {high:g} ({what.format('largest')})")] if high != low else []
+        )
+    low, high = _SUPPORT.get(value.kind, (value.get("min"), value.get("max")))
+    low, high = max(low, value.get("min", low)), min(high, value.get("max", high))
+    ends = []
+    for end, side in ((low, "min"), (high, "max")):
+        unbounded = f"{name} -> {end:g} (its {value.kind} distribution has no {side}: give one)"
+        if math.isinf(end):
+            ends.append((math.copysign(_FAR, end), unbounded))
+        elif end == 0.0 and side == "min" and value.kind in _SUPPORT:
+            # An open end, as _distribution checks it: the values above it.
+            written = value.get("min") is not None
+            ends.append((5e-324, f"{name} = 0 (its distribution's min)" if written else unbounded))
+        else:
+            ends.append((end, f"{name} = {end:g} (its distribution's {side})"))
+    return ends
+
+
+def _check_sampled(data, ends, compare, table, fail, given):
+    """The corners of a campaign's or an analysis's inputs and compare levels
+    (:func:`_check_corners`), a corner's error at the input that makes it, or
+    the --set that gave one."""
+    sections = dict.fromkeys(ends, f"{table}.inputs")
+    if compare and compare[0] in _CROSS_CHECKED:
+        key, levels = compare
+        ends = {**ends, key: [(v, f"{w} (a compare level)") for v, w in _extremes(key, levels)]}
+        sections[key] = f"{table}.compare"
+
+    def blame(names, message):
+        if len(names) > 1:  # the one a --set gave, if any: what changed
+            names = [n for n in names if _set_of(given, f"{sections[n]}.{n}")] or [None]
+        name = names[0]
+        if name is None:
+            return fail(f"{table}.inputs", message, f"{table}.inputs")
+        return fail(f'{sections[name]}."{name}"', message, sections[name], name)
+
+    _check_corners(data, {name: e for name, e in ends.items() if e}, blame)
+
+
+def physical_memory():
+    """This machine's physical memory in bytes, or None where the system does not say."""
+    try:
+        pages, size = os.sysconf("SC_PHYS_PAGES"), os.sysconf("SC_PAGE_SIZE")
+    except (AttributeError, ValueError, OSError):
+        return None
+    return pages * size if pages > 0 and size > 0 else None
+
+
+def _in_bytes(count):
+    """A number of bytes in words: 48 TiB."""
+    for unit, size in (("EiB", 2**60), ("PiB", 2**50), ("TiB", 2**40), ("GiB", 2**30),
+                       ("MiB", 2**20), ("KiB", 2**10)):  # fmt: skip
+        if count >= size:
+            return f"{count / size:.3g} {unit}"
+    return f"{count} bytes"
+
+
+def _table_width(config, inputs, compare):
+    """Columns of a campaign's or an analysis's results table: landing, its
+    inputs and compare key, the result columns."""
+    from .landing import result_columns
+
+    names = (*inputs, *compare[:1])
+    varied = tuple(name for name in names if name not in AXES)
+    return 1 + len(names) + sum(c not in names for c in result_columns(config, varied))
+
+
+def _check_rows(landings, rows, levels, columns, key, reader, fail):
+    """Refuse rows that cannot be indexed (int64) or held: the table of
+    ``rows`` x ``columns`` numbers of 8 bytes, which ``reader`` holds whole
+    (a sampler's design, ``rows`` x its inputs, is smaller), must fit in this
+    machine's physical memory. ``landings``: how they come, in words."""
+    counted = landings + (f" x {levels} compare levels = {rows} rows" if levels > 1 else "")
+    smaller = f"lower {key}" + (" or the compare levels" if levels > 1 else "")
+    if rows > MAX_POINTS:
+        raise fail(
+            key,
+            f"{counted}: more rows than can be indexed ({MAX_POINTS}, int64); {smaller}",
+            key=key.rpartition(".")[2],
+        )
+    memory, size = physical_memory(), rows * columns * 8
+    if memory is not None and size > memory:
+        raise fail(
+            key,
+            f"{counted}: their results, {rows} rows x {columns} columns x 8 bytes = "
+            f"{_in_bytes(size)}, are held whole by {reader}, more than this machine's memory "
+            f"({_in_bytes(memory)}); {smaller}",
+            key=key.rpartition(".")[2],
+        )
 
 
 METHODS = ("sobol", "morris")
@@ -988,13 +1217,13 @@ def _version_of(distribution):
         return "not installed"
 
 
-def _sensitivity(raw, config, data, text, source):
+def _sensitivity(raw, config, data, text, source, given):
     """Validate [sensitivity] into a :class:`SensitivitySpec`; raise ConfigError."""
     if not isinstance(raw, dict):
         raise ConfigError(
             source, "sensitivity", "must be a table", _find_line(text, "sensitivity", None)
         )
-    fail = _table_errors(text, source, "sensitivity")
+    fail = _table_errors(text, source, "sensitivity", given)
     valid = ("method", "samples", "seed", "levels", "outputs", "inputs", "compare")
     _refuse_unknown(raw, "sensitivity", valid, fail)
     method = raw.get("method", "sobol")
@@ -1036,7 +1265,11 @@ def _sensitivity(raw, config, data, text, source):
         check = _key_check(name, data, text, source)
         try:
             if not isinstance(spec, dict) or set(spec) != {"min", "max"}:
-                raise ValueError("give its range as { min = ..., max = ... }")
+                unknown = sorted(set(spec) - {"min", "max"}) if isinstance(spec, dict) else []
+                near = [difflib.get_close_matches(k, ["min", "max"], n=1) for k in unknown]
+                hint = "".join(f"; did you mean {n[0]!r}?" for n in near[:1] if n)
+                extra = f" (unknown: {', '.join(unknown)}{hint})" if unknown else ""
+                raise ValueError("give its range as { min = ..., max = ... }" + extra)
             low, high = _number_of(spec, "min"), _number_of(spec, "max")
             if not low < high:
                 raise ValueError(f"min ({low:g}) must be below max ({high:g})")
@@ -1059,9 +1292,31 @@ def _sensitivity(raw, config, data, text, source):
             )
     if len(set(outputs)) < len(outputs):
         raise fail("sensitivity.outputs", "names a column twice; each once", key="outputs")
-    ends = {name: bounds for name, bounds in inputs.items() if name not in AXES}
-    _check_corners(config, data, ends, text, source, "sensitivity.inputs")
-    return SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
+    ends = {
+        name: [(low, f"{name} = {low:g} (the min of its range)"),
+               (high, f"{name} = {high:g} (the max of its range)")]
+        for name, (low, high) in inputs.items()
+        if name in _CROSS_CHECKED
+    }  # fmt: skip
+    _check_sampled(data, ends, compare, "sensitivity", fail, given)
+    spec = SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
+    compared = len(compare[1]) if compare else 1
+    group = "Saltelli groups" if method == "sobol" else "trajectories"
+    _check_rows(
+        f"{samples} {group} of {spec.group} landings = {spec.landings} landings",
+        spec.landings * compared, compared, _table_width(config, inputs, compare),
+        "sensitivity.samples", "the analysis", fail,
+    )  # fmt: skip
+    memory, grid = physical_memory(), levels // 2 * 8
+    if method == "morris" and memory is not None and grid > memory:
+        raise fail(
+            "sensitivity.levels",
+            f"{levels} levels: SALib draws each trajectory's start from a grid of levels / 2 "
+            f"numbers, {_in_bytes(grid)}, more than this machine's memory "
+            f"({_in_bytes(memory)}); lower levels",
+            key="levels",
+        )
+    return spec
 
 
 def _result_columns(config, varied):
@@ -1095,14 +1350,15 @@ def _dotted(table, is_value):
 def parse_override(override):
     """``KEY=VALUE`` of ``--set`` as ``(table, key, value)``; raise ConfigError.
 
-    KEY is a dotted name, its table first (``aircraft.mass``); VALUE is
-    written as in TOML (``250000.0``, ``"static"``, ``[0.0, 1.0]``), and a bare
-    word that is no TOML value is read as a string (``static``).
+    KEY is a dotted name, its table first (``aircraft.mass``), its parts
+    bare or quoted as in TOML (``sweep."aircraft.mass"``); ``key`` is the rest
+    of it, its parts joined by dots. VALUE is written as in TOML
+    (``250000.0``, ``"static"``, ``[0.0, 1.0]``), and a bare word that is no
+    TOML value is read as a string (``static``).
     """
     name, sep, raw = override.partition("=")
-    name = name.strip()
-    table, dot, key = name.partition(".")
-    if not sep or not dot or not table or not key:
+    parts = _key_parts(name.strip()) if sep else None
+    if not parts or len(parts) < 2:
         raise ConfigError(
             f"--set {override}", None, "give TABLE.KEY=VALUE, e.g. --set aircraft.mass=250000.0"
         )
@@ -1114,21 +1370,70 @@ def parse_override(override):
                 f"--set {override}", None, "the value is not TOML (quote a string: '\"...\"')"
             ) from None
         value = raw.strip()
-    return table, key.strip('"'), value
+    return parts[0], ".".join(parts[1:]), value
+
+
+def _key_parts(name):
+    """The parts of a TOML dotted key (``a."b.c"`` -> ``["a", "b.c"]``), or None."""
+    try:
+        data = tomllib.loads(f"{name} = 0")
+    except tomllib.TOMLDecodeError:
+        return None
+    parts = []
+    while isinstance(data, dict) and len(data) == 1:
+        ((key, data),) = data.items()
+        parts.append(key)
+    return parts
+
+
+#: Tables of a campaign or an analysis whose entries --set reaches one by one
+#: (``campaign.inputs.sink_rate=...``): an entry is a dotted name itself.
+_ENTRY_TABLES = ("inputs", "compare")
 
 
 def apply_overrides(data, overrides):
     """``data`` (parsed TOML) with each ``--set KEY=VALUE`` applied, and the
-    overridden names -> the ``--set`` as given (for messages)."""
-    given = {}
+    overridden names -> the ``--set`` as given (for messages).
+
+    An entry of ``[campaign.inputs]``, ``[sensitivity.inputs]`` or either's
+    ``compare`` is set by its name (``campaign.inputs."aircraft.mass"``, or
+    unquoted), replacing the file's entry of that name where it stands, as
+    it is written (quoted or not). A compare takes one key, so a --set of one
+    replaces the file's.
+    """
+    given, replaced = {}, set()
     for override in overrides:
         table, key, value = parse_override(override)
         section = data.setdefault(table, {})
         if not isinstance(section, dict):
             raise ConfigError(f"--set {override}", None, f"{table} is a value, not a table")
-        section[key] = value
+        head, dot, entry = key.partition(".")
+        if table in ("campaign", "sensitivity") and head in _ENTRY_TABLES and dot:
+            entries = section.setdefault(head, {})
+            if not isinstance(entries, dict):
+                raise ConfigError(
+                    f"--set {override}", None, f"{table}.{head} is a value, not a table"
+                )
+            if head == "compare" and (table, head) not in replaced:
+                entries.clear()
+                replaced.add((table, head))
+            _set_entry(entries, entry, value)
+        else:
+            section[key] = value
         given[f"{table}.{key}"] = override
     return data, given
+
+
+def _set_entry(entries, name, value):
+    """Set entry ``name`` (a dotted name) of a table, where the file has it:
+    quoted (``"aircraft.mass" = ...``), or nested as TOML reads an unquoted
+    dotted key (``aircraft.mass = ...``); else after the others."""
+    table, dot, key = name.partition(".")
+    nested = entries.get(table) if dot and name not in entries else None
+    if isinstance(nested, dict) and key in nested:
+        nested[key] = value
+    else:
+        entries[name] = value
 
 
 def parse_config(text, source="<config>", overrides=()):
@@ -1165,11 +1470,11 @@ def parse_config(text, source="<config>", overrides=()):
     except ValidationError as exc:
         raise _describe(exc.errors()[0], text, source, given) from None
     if raw_campaign is not None:
-        config._campaign = _campaign(raw_campaign, data, text, str(source), given)
+        config._campaign = _campaign(raw_campaign, config, data, text, str(source), given)
     if raw_sensitivity is not None:
-        config._sensitivity = _sensitivity(raw_sensitivity, config, data, text, str(source))
+        config._sensitivity = _sensitivity(raw_sensitivity, config, data, text, str(source), given)
     axes = _parameter_axes(parameters, data, text, str(source), given)
-    _check_corners(config, data, axes, text, str(source))
+    _check_grid(config, data, axes, text, str(source), given)
     config._text, config._source, config._overrides = text, str(source), tuple(overrides)
     config._parameters = axes
     return config
