@@ -59,13 +59,16 @@ class Distribution:
             return 0.0 if x <= 0.0 else -math.expm1(-((x / get("scale")) ** get("shape")))
         return min(max((x - get("min")) / (get("max") - get("min")), 0.0), 1.0)  # no truncation
 
-    def ppf(self, p):
+    def ppf(self, p, ndtri=None):
         """The untruncated inverse CDF of a continuous kind at probabilities ``p`` (an array).
 
         Closed forms over scipy.special's ``ndtri`` (on which scipy.stats's
         normal is built): importing scipy.stats would cost each worker 0.6 s.
+        ndtri: the standard normal's inverse CDF to use instead (a scalar
+        ``p`` may take the standard library's, as :meth:`quantile` does).
         """
-        from scipy.special import ndtri
+        if ndtri is None:
+            from scipy.special import ndtri
 
         get = self.get
         if self.kind == "normal":
@@ -82,6 +85,14 @@ class Distribution:
         rising = low + np.sqrt(p * (high - low) * (mode - low))
         falling = high - np.sqrt((1.0 - p) * (high - low) * (high - mode))
         return np.where(p < split, rising, falling)
+
+    def quantile(self, q):
+        """The ``q`` quantile (0 < q < 1, a number) of a continuous kind after its
+        truncation, in the standard library alone: ``spinup check`` imports no scipy."""
+        from statistics import NormalDist
+
+        low, high = self.window()
+        return float(self.ppf(low + q * (high - low), NormalDist().inv_cdf))
 
     def window(self):
         """``(F(min), F(max))``: the part of the CDF the truncation keeps."""

@@ -369,32 +369,6 @@ def check(config_path, overrides, points):
 FAR_QUANTILE = 0.001
 
 
-def _quantile(distribution, q):
-    """The ``q`` quantile of a continuous input after its truncation (0 < q < 1).
-
-    In the standard library alone, from the closed forms of
-    :meth:`spinup_cli.campaign.Distribution.ppf`, so that check imports no scipy.
-    """
-    from statistics import NormalDist
-
-    get = distribution.get
-    low, high = distribution.window()
-    p = low + q * (high - low)
-    if distribution.kind == "normal":
-        return NormalDist(get("mean"), get("sd")).inv_cdf(p)
-    if distribution.kind == "lognormal":
-        return get("median") * math.exp(get("sigma") * NormalDist().inv_cdf(p))
-    if distribution.kind == "weibull":
-        return get("scale") * (-math.log1p(-p)) ** (1.0 / get("shape"))
-    low, high = get("min"), get("max")
-    if distribution.kind == "uniform":
-        return low + p * (high - low)
-    mode = get("mode")  # triangular
-    if p < (mode - low) / (high - low):
-        return low + math.sqrt(p * (high - low) * (mode - low))
-    return high - math.sqrt((1.0 - p) * (high - low) * (high - mode))
-
-
 def _reach(value):
     """The values an input's worst corner chooses from, and which of them are
     far quantiles: ``(values, far)``, far a dict value -> its quantile.
@@ -425,7 +399,7 @@ def _reach(value):
     for side, q in (("min", FAR_QUANTILE), ("max", 1.0 - FAR_QUANTILE)):
         end = value.get(side)
         if end is None:
-            end = _quantile(value, q)
+            end = value.quantile(q)
             far[end] = q
         elif side == "min" and value.kind != "normal":
             end = max(end, 0.0)  # a lognormal or Weibull starts at 0, whatever min says
@@ -458,7 +432,7 @@ def _median(value):
     if value.kind == "empirical":
         values = sorted(value.values)
         return values[(len(values) - 1) // 2]
-    return _quantile(value, 0.5)
+    return value.quantile(0.5)
 
 
 def _derived_point(config):
