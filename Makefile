@@ -10,7 +10,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test lint format check clean
+.PHONY: run test lint format check clean kernels
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,8 +18,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test,figures,dask,sensitivity]'
 	touch $@
 
+## kernels: every compiled kernel this machine needs, built once (spinup compile); after
+## it no command compiles. Quick when they are built; sources changed, they are rebuilt.
+kernels: $(STAMP)
+	$(BIN)/spinup compile
+
 ## run: the paper's baseline landing (static wheel, 75.6 m/s, 2 m/s), then its Table 3 grid
-run: $(STAMP) results/table3.parquet
+run: kernels results/table3.parquet
 	$(BIN)/spinup run configs/baseline.toml
 	$(BIN)/spinup show results/table3.parquet
 	@echo
@@ -27,7 +32,7 @@ run: $(STAMP) results/table3.parquet
 	@echo "docs/configuration.md (every config key), '$(BIN)/spinup --help' (the commands)."
 
 ## test: lint and the test suite
-test: $(STAMP) lint
+test: lint kernels
 	$(BIN)/pytest
 
 lint: $(STAMP)

@@ -32,7 +32,7 @@ import spinup_cli  # noqa: E402
 from spinup_cli.config import parse_config  # noqa: E402
 from spinup_cli.core import aot  # noqa: E402
 from spinup_cli.core.dopri import integrate_landing  # noqa: E402
-from spinup_cli.grid import Grid  # noqa: E402
+from spinup_cli.grid import Grid, grid_of  # noqa: E402
 from spinup_cli.landing import Problem, solve_points  # noqa: E402
 
 import oracle  # noqa: E402
@@ -175,9 +175,14 @@ def vector_width():
 
 
 def run(args, env=None):
+    return run_output(args, env)[0]
+
+
+def run_output(args, env=None):
+    """Seconds `spinup ARGS` took, and what it printed on stdout."""
     start = time.perf_counter()
-    subprocess.run(SPINUP + args, check=True, capture_output=True, env=env)
-    return time.perf_counter() - start
+    done = subprocess.run(SPINUP + args, check=True, capture_output=True, env=env, text=True)
+    return time.perf_counter() - start, done.stdout
 
 
 SWEEP_REPEATS = 5
@@ -290,21 +295,29 @@ PARAMETER_POINTS = 4096
 # The same landings (a static wheel at 75.6 m/s and 2 m/s; at these settings
 # every one takes its 2000 steps of max_step), the mass given two ways: one
 # value for the whole grid, or a parameter axis, fastest, so that every lane
-# of every batch has a mass of its own (core.lanes).
+# of every batch has a mass of its own (the per-lane kernel, kernels.py). And
+# a campaign of static wheels whose three parameter inputs differ in every lane.
 FIXED_MASS = f"[sweep]\nslip_ratio = {{ start = 0.9, stop = 1.0, num = {PARAMETER_POINTS} }}\n"
 MASS_AXIS = (
     "[sweep]\nslip_ratio = 1.0\n"
     f'"aircraft.mass" = {{ start = 2.0e5, stop = 2.95743e5, num = {PARAMETER_POINTS} }}\n'
 )
+THREE_INPUTS = (
+    f"[campaign]\nlandings = {PARAMETER_POINTS}\nseed = 1\n[campaign.inputs]\n"
+    '"aircraft.mass" = { distribution = "uniform", min = 2.0e5, max = 2.95743e5 }\n'
+    '"friction.sigma0" = { distribution = "uniform", min = 0.5, max = 2.0 }\n'
+    '"tire.vertical_stiffness" = { distribution = "uniform", min = 1.5e6, max = 1.9e6 }\n'
+)
 
 
 def parameter_costs(repeats=5):
     """Per-landing seconds of the batched kernel (width 64, one core), in turns:
-    ``(without parameter axes, every lane a mass of its own, their steps)``."""
+    ``(without parameter axes, every lane a mass of its own, a campaign of
+    three parameter inputs, their steps)``."""
     timed = {}
-    for text in (FIXED_MASS, MASS_AXIS):
+    for text in (FIXED_MASS, MASS_AXIS, THREE_INPUTS):
         config = parse_config(text)
-        problem, grid = Problem.from_config(config), Grid.from_config(config)
+        problem, grid = Problem.from_config(config), grid_of(config)
         points = grid.points()
         steps = solve_points(problem, points)["steps"].mean()  # compiles, if need be
         timed[text] = (problem, points, steps, [])
@@ -313,8 +326,8 @@ def parameter_costs(repeats=5):
             start = time.perf_counter()
             solve_points(problem, points)
             times.append((time.perf_counter() - start) / PARAMETER_POINTS)
-    (fixed, axis) = (min(timed[t][3]) for t in (FIXED_MASS, MASS_AXIS))
-    return fixed, axis, timed[FIXED_MASS][2], timed[MASS_AXIS][2]
+    fixed, axis, campaign = (min(timed[t][3]) for t in (FIXED_MASS, MASS_AXIS, THREE_INPUTS))
+    return fixed, axis, campaign, *(timed[t][2] for t in (FIXED_MASS, MASS_AXIS, THREE_INPUTS))
 
 
 def campaign_config(folder, landings):
@@ -363,9 +376,12 @@ def main():
     if vector_width() != "LLVM's default":
         narrow = kernel_in_child(paper_text, SPINUP_PREFER_512_BIT="0")
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
-    fixed_mass, mass_axis, fixed_steps, axis_steps = parameter_costs()
+    fixed_mass, mass_axis, campaign_lanes, fixed_steps, axis_steps, campaign_steps = (
+        parameter_costs()
+    )
     rows.append(("(f) batched kernel, width 64, static wheels, one mass", fixed_mass))
     rows.append(("(f) the same, aircraft.mass a parameter axis, every lane its own", mass_axis))
+    rows.append(("(f) a campaign of three parameter inputs, every lane its own", campaign_lanes))
     compared = against(AGAINST, paper_text) if AGAINST else None
     if compared:
         rows.append(
@@ -393,9 +409,10 @@ def main():
         cold_env = dict(os.environ, SPINUP_CACHE_DIR=str(Path(tmp) / "cold-cache"))
         table3 = ["sweep", str(ROOT / "configs/table3.toml"), "--force", "--quiet"]
         table3 += ["--output", str(Path(tmp) / "table3.parquet")]
-        cold_sweep = run(table3, env=cold_env)
-        cold = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
-        warm = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
+        cold_compile, compile_output = run_output(["compile"], env=cold_env)
+        peaks = [float(m) for m in re.findall(r"peak memory (\d+) MiB", compile_output)]
+        after_sweep = run(table3, env=cold_env)
+        after_run = run(["run", str(ROOT / "configs/baseline.toml")], env=cold_env)
         warm_sweep = best_of(3, lambda: run(table3))
         jit_sweep = best_of(3, lambda: run(table3, env=dict(os.environ, SPINUP_AOT="0")))
         imports = best_of(3, lambda: subprocess.run([sys.executable, "-c", SWEEP_IMPORTS]))
@@ -435,6 +452,9 @@ def main():
         f"{PARAMETER_POINTS} landings) over one mass for the grid: "
         f"{mass_axis / fixed_mass:.3f}x per landing ({axis_steps:.0f} and {fixed_steps:.0f} "
         "steps a landing; best of 5 alternating passes)",
+        f"- a campaign of static wheels whose mass, sigma0 and tire stiffness differ in "
+        f"every lane over one mass for the grid: {campaign_lanes / fixed_mass:.3f}x per "
+        f"landing ({campaign_steps:.0f} steps a landing; the same passes)",
         *(
             [
                 f"- this tree's batched kernel over {AGAINST}'s: {compared[0] / compared[1]:.3f}x "
@@ -472,13 +492,14 @@ def main():
         "(proportional set sizes, sampled every 0.2 s)",
         "",
         "Start-up:",
-        f"- cold `spinup sweep configs/table3.toml` with an empty kernel cache (numba "
-        f"compiles the batched kernel, then the prebuilt module is built): {cold_sweep:.1f} s",
+        f"- `spinup compile` with an empty kernel cache (numba compiles the six kernels, "
+        f"two at a time, and the prebuilt modules are built): {cold_compile:.1f} s; "
+        f"peak memory of a build process {max(peaks, default=0):.0f} MiB",
+        f"- after it, the first `spinup sweep configs/table3.toml`: {after_sweep:.2f} s, and "
+        f"`spinup run configs/baseline.toml`: {after_run:.2f} s (nothing compiled)",
         f"- warm, the same sweep: {warm_sweep:.2f} s with the prebuilt module "
         f"({aot.status()}), {jit_sweep:.2f} s from numba's cache (SPINUP_AOT=0); "
         f"importing its dependencies (`{SWEEP_IMPORTS}`): {imports:.2f} s",
-        f"- cold `spinup run` after it (numba compiles the one-landing kernel): {cold:.1f} s; "
-        f"the same run warm: {warm:.2f} s",
         f"- `spinup --help`: {helps:.2f} s; `spinup check configs/table3.toml`: {check:.2f} s "
         "(neither imports numba)",
         "",

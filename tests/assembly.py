@@ -19,6 +19,8 @@ x86_only = pytest.mark.skipif(
 
 def packed(dispatcher, operation):
     """How many vector (4 or 8 lane) ``operation``pd instructions, e.g. "div",
-    the compiled ``dispatcher`` holds, over every signature it has."""
+    the compiled ``dispatcher`` holds, over every signature it has: those with a
+    256- or 512-bit register among their operands, whether the first operand
+    is a register or memory (a divisor read from a lane's array)."""
     assembly = "\n".join(dispatcher.inspect_asm().values())
-    return len(re.findall(rf"\s(v?{operation}pd)\s+%[yz]mm", assembly))
+    return len(re.findall(rf"\s(v?{operation}pd)\s[^\n]*%[yz]mm", assembly))

@@ -561,24 +561,28 @@ def test_tire_bottomed_marks_deflection_past_the_rim(write_config, tmp_path):
     assert b"NaN with status ok" in field.metadata[b"description"]
 
 
-def test_a_cold_cache_says_it_compiles_and_keeps_it_out_of_the_rate(write_config, tmp_path):
-    config = write_config(SMALL)
-    env = dict(os.environ, SPINUP_CACHE_DIR=str(tmp_path / "cache"), SPINUP_AOT="0")
-    proc = spinup(
-        "sweep",
-        config,
-        "--output",
-        tmp_path / "c.parquet",
-        env=env,
-        stderr=subprocess.PIPE,
-        text=True,
+def test_a_compile_is_said_and_kept_out_of_the_rate(write_config, tmp_path, monkeypatch):
+    """Kernels that are not built: the sweep says it compiles them before it
+    starts, and the time it takes is in the wall time, not in the rate. The
+    compile is stood in for by a wait, so that the test uses the built kernels
+    (test_kernels.py shows which runs would compile)."""
+    prepare = LocalProcesses.prepare
+
+    def slow_prepare(self, problem, grid):
+        time.sleep(3.0)
+        prepare(self, problem, grid)
+
+    monkeypatch.setattr(LocalProcesses, "needs_compile", lambda self, problem: True)
+    monkeypatch.setattr(LocalProcesses, "prepare", slow_prepare)
+    result = invoke("sweep", write_config(SMALL), "--output", tmp_path / "c.parquet")
+    assert result.exit_code == 0, result.output
+    said = result.output.index("compiling the kernels for this machine, once")
+    summary = re.search(
+        r"45 points.*?([\d.]+) s \((\d+) s of it compiling.*?(\d+) landings/s", result.output
     )
-    _, err = proc.communicate(timeout=600)
-    assert proc.returncode == 0, err
-    assert "compiling the kernels for this machine, once" in err
-    summary = re.search(r"45 points.*?([\d.]+) s \((\d+) s of it compiling.*?(\d+) landings/s", err)
+    assert said < summary.start()
     wall, compiling, rate = float(summary[1]), float(summary[2]), float(summary[3])
-    assert compiling > 0.5 * wall  # the compile is most of this run...
+    assert compiling >= 3 and compiling > 0.5 * wall  # the compile is most of this run...
     assert rate > 5 * 45 / wall  # ...and not in its rate
 
 

@@ -24,8 +24,9 @@ from dataclasses import dataclass
 
 from .cancel import POLL, AbortFlag, deferred_signals, iterate_interruptibly
 from .core.types import DEFAULT_WIDTH
-from .landing import kernels_cached, solve_points
-from .landing import load_kernels as load_kernels_for
+from .kernels import load as load_kernel
+from .kernels import missing, needed
+from .landing import solve_points
 
 # Chunk sizes are whole batches of the kernel's lanes: at the paper's settings
 # all lanes finish together, so a chunk's last, partly filled batch would cost
@@ -100,14 +101,15 @@ def _exit_with_parent(parent):
 
 
 def load_kernels(problem, grid):
-    """Load the batched kernel, by solving one point for no time; compiles it if
-    the cache is cold.
+    """Load every batched kernel the grid's points may need (kernels.needed);
+    compiles those that are not built.
 
     In the main thread, before any worker starts: Ctrl-C reaches a compile
     there (a landing would not let it go), and every worker then finds the
     kernels cached (a forked one has them already).
     """
-    load_kernels_for(problem, grid.points(0, 1))
+    for kernel in needed(problem):
+        load_kernel(kernel, problem.model)
 
 
 def start_method():
@@ -196,7 +198,7 @@ class LocalProcesses:
 
     def needs_compile(self, problem):
         """Whether :meth:`prepare` will compile the kernels (a cold cache)."""
-        return not kernels_cached(problem)
+        return bool(missing(needed(problem), problem.model))
 
     def prepare(self, problem, grid):
         load_kernels(problem, grid)

@@ -186,7 +186,10 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
     try:
         with _interruptible():
             if not landing_kernel_cached(landing_model(config)):
-                _say("compiling the one-landing kernel for this machine, once (15-60 s)")
+                _say(
+                    "compiling the one-landing kernel for this machine, once (15-60 s); "
+                    "`spinup compile` builds every kernel ahead"
+                )
             result = run_landing(config, slip, speed, sink, history=output is not None)
     except KeyboardInterrupt:
         _say("interrupted; nothing was written")
@@ -209,6 +212,49 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
             click.echo(f"{'history':<{width}}  {output} ({len(result.history)} steps)")
     if result.summary["status"] != "ok":
         sys.exit(EXIT_FAILED_POINTS)
+
+
+@main.command(name="compile")
+@click.option(
+    "--processes",
+    type=click.IntRange(min=1),
+    default=None,
+    help="Build processes at a time [default: this machine's cores].",
+)
+def compile_kernels(processes):
+    """Build every compiled kernel this machine needs, once.
+
+    Six kernels, for the one-mass and the two-mass gear: the batched kernel of
+    a grid, the batched kernel whose parameters vary by landing (any parameter
+    axes, campaign or analysis inputs), and the one-landing kernel of `spinup
+    run`. They go into the kernel cache (SPINUP_CACHE_DIR), where every later
+    command loads them without compiling. `make run` and `make test` run this
+    at set-up. Kernels already built are not built again.
+
+    Example: spinup compile --processes 1
+    """
+    from .core.sources import cache_root
+    from .kernels import ALL, build, missing
+
+    todo = missing(ALL)
+    if not todo:
+        click.echo(f"all {len(ALL)} kernels are built, in {cache_root()}")
+        return
+    click.echo(f"building {len(todo)} of {len(ALL)} kernels into {cache_root()}:")
+    for kernel in todo:
+        click.echo(f"  {kernel}")
+    try:
+        with _interruptible():
+            report = build(todo, processes)
+    except KeyboardInterrupt:
+        _say("interrupted; kernels built so far are kept")
+        sys.exit(EXIT_INTERRUPTED)
+    for kernel, seconds, peak in report.built:
+        click.echo(f"  {kernel}: {seconds:.1f} s, peak memory {peak / 2**20:.0f} MiB")
+    processes = min(len(report.built), processes or os.cpu_count() or 1)
+    click.echo(
+        f"built {len(report.built)} kernels in {report.wall_time:.1f} s, {processes} at a time"
+    )
 
 
 def _toml_value(value):
@@ -250,19 +296,21 @@ def _estimate_time(config, grid):
 
     from .cancel import AbortFlag, Interrupted, call_interruptibly
     from .chunks import IN_PROCESS_POINTS, load_kernels
-    from .core import aot
-    from .landing import Problem, kernels_cached, solve_points
+    from .kernels import missing, needed
+    from .landing import Problem, solve_points
 
-    if aot.status() != "built":
-        return "not estimated: the kernels are not built yet (the first sweep builds them)"
     n = min(SAMPLE_LANDINGS, grid.size)
     # Spread over the grid in exact integers (a float would round past its end).
     spread = [i * (grid.size - 1) // max(n - 1, 1) for i in range(n)]
     index = np.unique(np.array(spread, dtype=np.int64))
     problem = Problem.from_config(config)
     points = grid.points_at(index)
-    if not kernels_cached(problem):
-        return "not estimated: the kernel for these parameter axes is not compiled yet"
+    unbuilt = missing(needed(problem), problem.model)
+    if unbuilt:
+        return (
+            f"not estimated: {len(unbuilt)} of the kernels it needs "
+            f"({'; '.join(map(str, unbuilt))}) are not built yet; `spinup compile` builds them"
+        )
     load_kernels(problem, grid)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
     on = f"on {workers} worker{'s' if workers > 1 else ''}"

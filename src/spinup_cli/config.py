@@ -340,7 +340,8 @@ class Config(_Table):
         load = gear.static_tire_load(
             self.aircraft.mass, self.aircraft.gravity, self.aircraft.main_gear_wheels
         )
-        radius = tire.rolling_radius(load, self.tire.radius, self.tire.vertical_stiffness)
+        compliance = tire.rolling_compliance(self.tire.vertical_stiffness)
+        radius = tire.rolling_radius(load, self.tire.radius, compliance)
         if radius <= 0:
             raise ValueError(
                 f"tire.vertical_stiffness: the static load m g / n = {load:.4g} N "

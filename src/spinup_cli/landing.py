@@ -14,7 +14,13 @@ import numpy as np
 
 from .cancel import AbortFlag, call_interruptibly
 from .config import AXES, INTEGER_AXES, PARAMETERS, SWITCH_AXES
-from .core.types import DEFAULT_WIDTH, HISTORY_COLUMNS, STATUS_MESSAGES, STATUS_OK
+from .core.types import (
+    DEFAULT_WIDTH,
+    HISTORY_COLUMNS,
+    STATUS_MESSAGES,
+    STATUS_OK,
+    solver_table,
+)
 from .parameters import (
     bottoming_load,
     derived_values,
@@ -207,17 +213,27 @@ def _per_landing(parameters):
     return [name for name in parameters if name not in SWITCH_AXES]
 
 
-def _kernel_model(values, parameters):
-    """The model of a group of points: numbers where its parameters take one
-    value (the kernel of a sweep without parameter axes), else the fields
-    they touch as arrays, one value per point (core.lanes)."""
+def varies_by_landing(problem):
+    """Whether ``problem``'s parameters may differ from lane to lane (any but
+    the switches): its batches may then need the per-lane kernel."""
+    return bool(_per_landing(problem.parameters))
+
+
+def _kernel_model(values, parameters, n):
+    """The model of a group of ``n`` points: numbers where its parameters take
+    one value (the kernel of a sweep without parameter axes), else every
+    float field an array of one value per point (core.lanes), whichever
+    parameters vary: one kernel for all of them."""
+    from .core.types import every_field_per_lane
+
     uniform = all((values[name] == values[name][0]).all() for name in _per_landing(parameters))
     if uniform:
         values = {
             name: value[0] if isinstance(value, np.ndarray) else value
             for name, value in values.items()
         }
-    return model_from_values(values)
+        return model_from_values(values)
+    return every_field_per_lane(model_from_values(values), n)
 
 
 def _integrate(model, solver, speeds, sinks, omega0, width, abort):
@@ -232,7 +248,7 @@ def _integrate(model, solver, speeds, sinks, omega0, width, abort):
     ints = np.empty((n, 3), dtype=np.int64)
     integrate_points(
         model,
-        (solver,),
+        solver_table([solver]),
         np.zeros(n, dtype=np.int64),  # every point uses the one solver setting
         speeds,
         sinks,
@@ -274,7 +290,7 @@ def solve_points(problem, points, width=None, abort=None):
             for name, value in values.items()
         }
         group.update({name: group[name][0] for name in switches})
-        model = _kernel_model(group, problem.parameters)
+        model = _kernel_model(group, problem.parameters, len(speed[index]))
         omega0[index] = initial_wheel_speed(
             points["slip_ratio"][index], speed[index], model.static_radius
         )
@@ -288,41 +304,22 @@ def solve_points(problem, points, width=None, abort=None):
     return _columns(problem, points, values, omega0, real, ints)
 
 
-def load_kernels(problem, points):
-    """Load every kernel :func:`solve_points` will call for ``points``; compile
-    those not in the cache.
+def load_batched_kernel(model):
+    """Load the batched kernel of ``model``'s types into this process,
+    compiling (and building) it if it is not built: by solving one landing
+    for no time."""
+    from .config import Config
 
-    By solving for no time: the kernel of numbers, and, with parameter axes
-    of numbers, the kernel that takes their fields as arrays (core.lanes).
-    """
-    solver = problem.solver._replace(duration=0.0)
-    first = {name: values[:1] for name, values in points.items()}
-    solve_points(dataclasses.replace(problem, solver=solver), first)
-    model = _lane_model(problem)
-    if model is not None:
-        one = np.ones(1)
-        _integrate(model, solver, one, one, one, None, AbortFlag())
+    nothing = solver_settings(Config())._replace(duration=0.0)
+    one = np.ones(1)
+    _integrate(model, nothing, one, one, one, None, AbortFlag())
 
 
-def _lane_model(problem):
-    """A model of the types a group of points with different parameters runs:
-    the fields those parameters touch as arrays (of one value, here); None
-    when every parameter of the problem is a switch."""
-    varying = _per_landing(problem.parameters)
-    if not varying:
-        return None
-    return model_from_values({**problem.values, **{name: np.ones(1) for name in varying}})
-
-
-def kernels_cached(problem=None):
-    """Whether the batched kernels ``problem`` needs are built or cached:
-    loading them compiles nothing. Without a problem, the kernel of numbers."""
+def batched_kernel_ready(model):
+    """Whether the batched kernel of ``model``'s types loads without compiling."""
     from .core.aot import kernel_ready
 
-    if not kernel_ready():
-        return False
-    model = None if problem is None else _lane_model(problem)
-    return model is None or kernel_ready(model)
+    return kernel_ready(model)
 
 
 def _columns(problem, points, values, omega0, real, ints):
@@ -370,13 +367,23 @@ class LandingResult:
     derived: dict  # parameters.derived_values of the config
 
 
-def landing_kernel_cached(model=None):
-    """Whether the one-landing kernel (of ``model``'s kind) is in numba's cache
+def landing_kernel_cached(model):
+    """Whether the one-landing kernel of ``model``'s kind is in numba's cache
     (loading compiles nothing)."""
     from .core._jit import is_cached
-    from .core.dopri import integrate_landing, landing_kernel
+    from .core.dopri import landing_kernel
 
-    return is_cached(integrate_landing if model is None else landing_kernel(model))
+    return is_cached(landing_kernel(model))
+
+
+def load_landing_kernel(model):
+    """Load the one-landing kernel of ``model``'s kind, compiling it if need be:
+    a landing of no duration has the same types and takes no step."""
+    from .config import Config
+    from .core.dopri import landing_kernel
+
+    nothing = solver_settings(Config())._replace(duration=0.0)
+    landing_kernel(model)(model, nothing, 1.0, 1.0, 0.0, False, AbortFlag().array)
 
 
 def run_landing(
@@ -409,11 +416,9 @@ def run_landing(
         point.slip_ratio, point.touchdown_speed, problem.model.static_radius
     )
     arguments = (problem.model, problem.solver, point.touchdown_speed, point.sink_rate, omega0)
-    # Compiled (or loaded) here, where Ctrl-C reaches the compiler: a landing
-    # of no duration has the same types and takes no step.
-    nothing = problem.solver._replace(duration=0.0)
+    # Compiled (or loaded) here, where Ctrl-C reaches the compiler.
+    load_landing_kernel(problem.model)
     integrate_landing = landing_kernel(problem.model)
-    integrate_landing(problem.model, nothing, *arguments[2:], False, abort.array)
     stats, counts, rows, state = call_interruptibly(
         integrate_landing, abort, *arguments, history, abort.array
     )

@@ -324,8 +324,9 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
         compiling = backend.needs_compile(problem)
         if compiling:
             log(
-                "compiling the kernels for this machine, once (15-60 s); "
-                "later sweeps load them in a fraction of a second"
+                "compiling the kernels for this machine, once (about a minute each); "
+                "later sweeps load them in a fraction of a second, and `spinup compile` "
+                "builds every kernel ahead"
             )
         loading = time.monotonic()
         backend.prepare(problem, grid)  # here, where Ctrl-C reaches a compile

@@ -44,7 +44,8 @@ def static_values(values):
     load = gear.static_tire_load(
         values["aircraft.mass"], values["aircraft.gravity"], values["aircraft.main_gear_wheels"]
     )
-    radius = tire.rolling_radius(load, values["tire.radius"], values["tire.vertical_stiffness"])
+    compliance = tire.rolling_compliance(values["tire.vertical_stiffness"])
+    radius = tire.rolling_radius(load, values["tire.radius"], compliance)
     inertia = values["wheel.inertia"]
     if inertia is None:
         inertia = wheel.wheel_inertia(
@@ -67,7 +68,7 @@ def derived_values(config):
     touchdown = {
         "gear": gear.tire_load(
             gear.strut_force(0.0, config.landing.sink_rate, a.gear_stiffness, a.gear_damping),
-            a.main_gear_wheels,
+            1.0 / a.main_gear_wheels,
         ),
         "static": load,
         "tire": 0.0,
@@ -132,7 +133,7 @@ def validity_warnings(config):
         strut = gear.strut_force(
             0.0, sink, values["aircraft.gear_stiffness"], values["aircraft.gear_damping"]
         )
-        touchdown = max(gear.tire_load(strut, wheels), static if "static" in loads else 0.0)
+        touchdown = max(gear.tire_load(strut, 1.0 / wheels), static if "static" in loads else 0.0)
     else:
         touchdown = static
     at = ", ".join(f"{name} = {value:g}" for name, value in worst.items())
@@ -201,12 +202,22 @@ def model_from_values(values):
     """
     load, radius, inertia = static_values(values)
     limit = values["model.friction_limit"]
+    numbers = {field: _number(values[name]) for field, name in MODEL_PARAMETERS.items()}
+    inertia = _number(inertia)
     model = LandingModel(
-        **{field: _number(values[name]) for field, name in MODEL_PARAMETERS.items()},
-        inertia=_number(inertia),
+        **numbers,
+        inertia=inertia,
         friction_limit=math.inf if isinstance(limit, str) else _number(limit),
         static_load=_number(load),
         static_radius=_number(radius),
+        # The reciprocals the right-hand side multiplies by (core.rhs), taken
+        # here once: a kernel whose parameters vary by lane would otherwise
+        # divide at every evaluation.
+        per_mass=1.0 / numbers["mass"],
+        per_wheels=1.0 / numbers["wheels"],
+        per_inertia=1.0 / inertia,
+        rolling_compliance=tire.rolling_compliance(numbers["tire_stiffness"]),
+        per_stribeck_velocity=1.0 / numbers["stribeck_velocity"],
         load_mode=LOAD_MODES[values["model.vertical_load"]],
         radius_mode=(
             RADIUS_DYNAMIC if values["model.rolling_radius"] == "dynamic" else RADIUS_STATIC
@@ -214,7 +225,8 @@ def model_from_values(values):
         wear_slip_mode=WEAR_SLIP_MODES.index(values["model.wear_slip"]),
     )
     if model.load_mode == LOAD_TIRE:
-        return TwoMassModel(*model, unsprung_mass=_number(values["aircraft.unsprung_mass"]))
+        unsprung = _number(values["aircraft.unsprung_mass"])
+        return TwoMassModel(*model, unsprung_mass=unsprung, per_unsprung_mass=1.0 / unsprung)
     return model
 
 

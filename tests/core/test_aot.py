@@ -16,6 +16,7 @@ from test_batch import ALL_STATUSES, NO_ABORT, SOLVERS
 from spinup_cli.config import parse_config
 from spinup_cli.core import aot
 from spinup_cli.core.batch import integrate_points
+from spinup_cli.core.types import solver_table
 from spinup_cli.landing import REAL_OUTPUTS
 from spinup_cli.parameters import landing_model, solver_settings
 
@@ -52,7 +53,7 @@ def solve(kernel, p, solver, speeds, sinks, omega0s, width):
     n = speeds.shape[0]
     real, ints = np.empty((n, len(REAL_OUTPUTS))), np.empty((n, 3), dtype=np.int64)
     which = np.zeros(n, dtype=np.int64)
-    kernel(p, (solver,), which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
+    kernel(p, solver_table([solver]), which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return real, ints
 
 

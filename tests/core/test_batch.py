@@ -18,6 +18,7 @@ from spinup_cli.core.types import (
     STATUS_MIN_STEP,
     STATUS_NONFINITE,
     STATUS_OK,
+    solver_table,
 )
 from spinup_cli.grid import Grid
 from spinup_cli.landing import REAL_OUTPUTS, Problem, solve_points
@@ -65,7 +66,8 @@ def mixed_batch(n, seed, width, model='[model]\nfriction_limit = "none"\n'):
     omega0s = rng.uniform(0.0, 1.1, n) * speeds / p.static_radius
     real = np.empty((n, len(REAL_OUTPUTS)))
     ints = np.empty((n, 3), dtype=np.int64)
-    points_kernel(p)(p, solvers, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
+    table = solver_table(solvers)
+    points_kernel(p)(p, table, which, speeds, sinks, omega0s, real, ints, width, NO_ABORT)
     return p, solvers, which, speeds, sinks, omega0s, real, ints
 
 
@@ -119,41 +121,31 @@ print(numba.config.CPU_FEATURES or "")
 """
 
 
-def test_results_do_not_depend_on_the_vector_width(tmp_path):
-    """512-bit vectors (core._jit.prefer_512_bit_vectors) against LLVM's 256-bit default."""
+def test_results_do_not_depend_on_the_vector_width_or_the_interleave(tmp_path):
+    """The built kernels (512-bit vectors where the CPU has AVX-512,
+    core._jit.prefer_512_bit_vectors; two vectors of lanes per loop iteration,
+    core.target.interleave_loops) against LLVM's 256-bit default with one
+    vector at a time: the same bits. Both choices changed in one child, so that
+    the test compiles one kernel of its own, not two."""
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CPU_FEATURES"}
     code = VECTOR_WIDTH_CHILD.format(here=str(Path(__file__).parent))
     runs = {}
-    for choice in ("1", "0"):
-        out = tmp_path / f"prefer512-{choice}.npy"
+    for name, changes in (
+        ("built", {}),
+        ("changed", {"SPINUP_PREFER_512_BIT": "0", "SPINUP_INTERLEAVE": "1"}),
+    ):
+        out = tmp_path / f"{name}.npy"
         done = subprocess.run(
             [sys.executable, "-c", code, str(out)],
-            env={**env, "SPINUP_PREFER_512_BIT": choice},
+            env={**env, **changes},
             capture_output=True,
             text=True,
             check=True,
         )
-        runs[choice] = (np.load(out), done.stdout.strip())
-    (wide, wide_features), (narrow, narrow_features) = runs["1"], runs["0"]
-    assert "-prefer-256-bit" not in narrow_features
+        runs[name] = (np.load(out), done.stdout.strip())
+    (built, built_features), (changed, changed_features) = runs["built"], runs["changed"]
+    assert "-prefer-256-bit" not in changed_features
     if llvm.get_host_cpu_features().get("avx512f"):
-        assert wide_features.endswith("-prefer-256-bit")  # the choice did take effect
-    assert np.array_equal(wide, narrow)  # bit for bit, NaNs included (compared as integers)
-
-
-def test_results_do_not_depend_on_the_interleave_count(tmp_path):
-    """Two vectors of lanes per loop iteration (core.target.vector_interleave) against one."""
-    code = VECTOR_WIDTH_CHILD.format(here=str(Path(__file__).parent))
-    runs = {}
-    for count in ("1", "2"):
-        out = tmp_path / f"interleave-{count}.npy"
-        subprocess.run(
-            [sys.executable, "-c", code, str(out)],
-            env={**os.environ, "SPINUP_INTERLEAVE": count},
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        runs[count] = np.load(out)
-    assert np.array_equal(runs["1"], runs["2"])  # bit for bit, NaNs included
-    assert len(np.unique(runs["1"][:, 0])) > 100  # the landings differ: the test can fail
+        assert built_features.endswith("-prefer-256-bit")  # the choice did take effect
+    assert np.array_equal(built, changed)  # bit for bit, NaNs included (compared as integers)
+    assert len(np.unique(built[:, 0])) > 100  # the landings differ: the test can fail

@@ -112,9 +112,7 @@ def batch_kernel(model=None):
 
     model: the LandingModel it will be called with (None: one of numbers).
     Builds the module if this machine has none yet (numba compiles the kernel
-    first if its cache is cold). Same arguments and results either way, with
-    one difference: the prebuilt function takes exactly one solver setting
-    (``solvers`` a 1-tuple), as sweeps pass.
+    first if its cache is cold). Same arguments and results either way.
     """
     fields = varying(model)
     with _CHOOSING:
@@ -205,9 +203,10 @@ def _build(path, name=MODULE, model=None):
         from numba.pycc import CC
 
     from .batch import points_kernel
-    from .types import LandingModel, SolverSettings
+    from .types import LandingModel, SolverSettings, solver_table
 
-    model = LandingModel(*[0.0] * 17, 0, 0, 0) if model is None else model
+    floats = len(LandingModel._fields) - 3  # the three switches are ints, last
+    model = LandingModel(*[0.0] * floats, 0, 0, 0) if model is None else model
     kernel = points_kernel(model)
 
     def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort):
@@ -215,10 +214,10 @@ def _build(path, name=MODULE, model=None):
         # (error_model="numpy", see _jit.py); its code is linked in.
         kernel(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort)
 
-    # Arguments of the types landing.solve_points passes, one solver setting.
+    # Arguments of the types landing.solve_points passes.
     arguments = (
         model,
-        (SolverSettings(0, *[0.0] * 6, 0),),
+        solver_table([SolverSettings(0, *[0.0] * 6, 0)]),
         np.zeros(1, dtype=np.int64),  # solver_of
         *[np.zeros(1)] * 3,  # speeds, sinks, omega0s
         np.zeros((1, 4)),

@@ -50,7 +50,7 @@ from .dopri import (
 )
 from .lanes import lane_storage, store_lane
 from .rhs import FRICTION_ENERGY, OMEGA, ONE_MASS, TWO_MASS, WEAR, state_rows, two_mass
-from .types import METHOD_FIXED, STATUS_MAX_STEPS
+from .types import METHOD_FIXED, STATUS_MAX_STEPS, SolverSettings
 
 
 @inline
@@ -124,6 +124,15 @@ def take_plain_steps(
     return others
 
 
+@inline
+def settings_at(solvers, k):
+    """Row ``k`` of the table of solver settings, as :class:`~.types.SolverSettings`."""
+    r = solvers[k]
+    return SolverSettings(
+        r.method, r.duration, r.rtol, r.atol, r.min_step, r.max_step, r.step, r.max_steps
+    )
+
+
 @jit
 def land_points(
     p, solvers, solver_of, speeds, sink_rates, omega0s, real_out, int_out, width, abort, unsprung
@@ -135,8 +144,8 @@ def land_points(
 
     p: a :class:`~.types.LandingModel`; a float field may be an array of n
     values, one per landing (:mod:`.lanes`).
-    solvers: a tuple of :class:`~.types.SolverSettings`; landing k uses
-    ``solvers[solver_of[k]]``, so fixed-step and adaptive lanes, or lanes of
+    solvers: a table of solver settings (:func:`~.types.solver_table`); landing k
+    uses row ``solver_of[k]``, so fixed-step and adaptive lanes, or lanes of
     different tolerances, can run side by side (a sweep passes one).
     speeds [m/s], sink_rates [m/s], omega0s [rad/s]: 1-D arrays of length n.
     Writes ``real_out[k] = (wear, spinup_time, peak_load, peak_friction,
@@ -186,7 +195,7 @@ def land_points(
             # Refill: every idle lane takes the next landing in line.
             for lane in range(lanes):
                 if point[lane] < 0 and queued < n:
-                    s = solvers[solver_of[queued]]
+                    s = settings_at(solvers, solver_of[queued])
                     point[lane] = queued
                     store_lane(P, p, queued, lane)
                     lane_speed[0, lane] = speeds[queued]
@@ -251,7 +260,7 @@ def land_points(
             k = point[lane]
             if k < 0 or plain[lane]:
                 continue
-            s = solvers[solver_of[k]]
+            s = settings_at(solvers, solver_of[k])
             outcome, h_next, rejected, status = control(
                 err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s
             )

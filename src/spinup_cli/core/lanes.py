@@ -2,11 +2,11 @@
 
 A :class:`~.types.LandingModel` passed to :func:`.batch.integrate_points` may
 hold, in any float field, a 1-D array of one value per landing instead of a
-number: the fields a parameter sweep varies. numba compiles one kernel per
-combination of such fields, and in each only the varying fields are read per
-lane; the others stay numbers the compiler keeps in registers, with their
-reciprocals taken once. A model of numbers only is the kernel of a sweep
-without parameter axes, unchanged.
+number. Two layouts are used (:func:`.types.every_field_per_lane`, kernels.py): every
+float field a number, which the compiler keeps in registers with its
+reciprocals taken once, or every float field an array, whichever parameters
+vary, so that one kernel serves any parameter axes, campaign inputs or
+analysis inputs. numba compiles a kernel per layout and kind of model.
 
 Three helpers carry a model through the kernel; each has a plain Python
 version (for reading) and a compiled one generated from the model's numba

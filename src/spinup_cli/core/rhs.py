@@ -81,11 +81,11 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
         return (
             strut,
             load,
-            unsprung_acceleration(strut, load, p.wheels, p.unsprung_mass, p.gravity),
+            unsprung_acceleration(strut, load, p.wheels, p.per_unsprung_mass, p.gravity),
         )
     strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
     if p.load_mode == LOAD_GEAR:
-        load = tire_load(strut, p.wheels)  # eq. 2
+        load = tire_load(strut, p.per_wheels)  # eq. 2
     else:
         load = p.static_load
     return strut, load, 0.0
@@ -105,13 +105,13 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     """
     strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
-        radius = rolling_radius(load, p.tire_radius, p.tire_stiffness)  # eq. 8
+        radius = rolling_radius(load, p.tire_radius, p.rolling_compliance)  # eq. 8
     else:
         radius = p.static_radius
     vr = slip_velocity(speed, radius, omega)  # eq. 10
     # g = g_numerator / g_denominator, never divided out: eq. 14 divides by it.
     g_numerator, g_denominator = stribeck_fraction(
-        vr, p.mu_coulomb, p.mu_static, p.stribeck_velocity
+        vr, p.mu_coulomb, p.mu_static, p.per_stribeck_velocity
     )  # eq. 13
     dbristle = bristle_rate(vr, bristle, p.sigma0, g_numerator, g_denominator)  # eq. 14
     mu = friction_coefficient(
@@ -134,8 +134,8 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     drag = mu * load  # F_x
     return (
         zdot,
-        strut_acceleration(strut, p.mass, p.gravity),  # eq. 1
-        wheel_acceleration(drag, radius, p.inertia),  # eqs. 21-22
+        strut_acceleration(strut, p.per_mass, p.gravity),  # eq. 1
+        wheel_acceleration(drag, radius, p.per_inertia),  # eqs. 21-22
         dbristle,
         wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26
         friction_power(drag, vr),

@@ -8,6 +8,8 @@ its numba type, so a change of layout is a new signature, never a stale one.
 from collections import namedtuple
 from typing import NamedTuple
 
+import numpy as np
+
 #: Lanes of the batched kernel (core.batch), unless a caller asks for other:
 #: `make bench` measures the choice. Chunks of a sweep are multiples of it.
 DEFAULT_WIDTH = 64
@@ -71,15 +73,26 @@ class LandingModel(NamedTuple):
     friction_limit: float  # saturation of |μ| [-], inf for "none"
     static_load: float  # m g / n [N]: the load of vertical_load = "static"
     static_radius: float  # r_e under the static load [m]
+    # Reciprocals, taken once (parameters.model_from_values): the right-hand
+    # side multiplies by them, so that a lane of its own parameters divides
+    # no more than a lane of shared ones, whose reciprocals the compiler hoists.
+    per_mass: float  # 1/m [1/kg]
+    per_wheels: float  # 1/n [-]
+    per_inertia: float  # 1/I [1/(kg m^2)]
+    rolling_compliance: float  # 1/(3 k_t) [m/N] (eq. 8)
+    per_stribeck_velocity: float  # 1/v_s [s/m]
     load_mode: int  # LOAD_GEAR | LOAD_STATIC | LOAD_TIRE
     radius_mode: int  # RADIUS_DYNAMIC | RADIUS_STATIC
     wear_slip_mode: int  # index into physics.wear.WEAR_SLIP_MODES
 
 
-#: The model of vertical_load = "tire": LandingModel's fields and the unsprung
-#: mass m_u [kg] of all legs. A class of its own, so that the kernels know at
-#: compile time whether the state has the unsprung mass's rows (core.rhs).
-TwoMassModel = namedtuple("TwoMassModel", (*LandingModel._fields, "unsprung_mass"))
+#: The model of vertical_load = "tire": LandingModel's fields, the unsprung
+#: mass m_u [kg] of all legs and its reciprocal [1/kg]. A class of its own, so
+#: that the kernels know at compile time whether the state has the unsprung
+#: mass's rows (core.rhs).
+TwoMassModel = namedtuple(
+    "TwoMassModel", (*LandingModel._fields, "unsprung_mass", "per_unsprung_mass")
+)
 
 
 class SolverSettings(NamedTuple):
@@ -93,3 +106,39 @@ class SolverSettings(NamedTuple):
     max_step: float  # [s]
     step: float  # [s], the step of METHOD_FIXED
     max_steps: int  # accepted and rejected steps a landing may take [-]
+
+
+#: SolverSettings as a record of a structured array: the batched kernel takes
+#: a table of them, one type whatever the number of settings, so that lanes of
+#: different settings (a test's mixed batch) run in the kernel a sweep runs.
+SOLVER_RECORD = np.dtype(
+    [
+        (name, np.int64 if name in ("method", "max_steps") else np.float64)
+        for name in SolverSettings._fields
+    ]
+)
+
+
+def solver_table(solvers):
+    """The batched kernel's table of :class:`SolverSettings` (each a record)."""
+    return np.array([tuple(s) for s in solvers], dtype=SOLVER_RECORD)
+
+
+def every_field_per_lane(p, n):
+    """``p`` with every float field an array of ``n`` values, its ints (the
+    model switches) kept as numbers.
+
+    The kernel of such a model is the one for every set of parameters that
+    vary by landing: a parameter axis, a campaign's or an analysis's inputs,
+    any combination of them. A field that was a number is repeated, and a
+    lane reads the same value it would have read from the number.
+    """
+    fields = []
+    for value in p:
+        if isinstance(value, int):
+            fields.append(value)
+        else:
+            array = np.empty(n)
+            array[:] = value
+            fields.append(array)
+    return type(p)(*fields)

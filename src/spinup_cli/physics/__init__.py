@@ -6,6 +6,8 @@ called directly from Python for derived values at the boundary (``spinup
 check`` does not import numba), and compiled by :mod:`spinup_cli.core` into the
 integrator's right-hand side. Every parameter is an argument: nothing is read
 from module globals, which numba would freeze into its cache. A division by
-a parameter is written as a product with its reciprocal (``x * (1.0 / m)``):
-compiled loops over lanes then compute the reciprocal once, outside the loop.
+a parameter in the right-hand side is a product with the parameter's
+reciprocal, an argument of its own (``per_mass``): the model carries it,
+taken once, so that a kernel whose parameters vary by lane does not divide
+at every evaluation (docs/architecture.md).
 """

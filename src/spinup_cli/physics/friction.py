@@ -5,14 +5,15 @@ import math
 from .elementary import exp_fraction
 
 
-def stribeck_fraction(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
+def stribeck_fraction(slip_vel, mu_coulomb, mu_static, per_stribeck_velocity):
     """``(n, d)`` [-, -] with the Stribeck curve ``g(v_r) = n / d`` (:func:`stribeck`).
 
     The bristle rate (eq. 14) divides by g: as a fraction, its division and
-    the exponential's are one (elementary.exp_fraction).
+    the exponential's are one (elementary.exp_fraction). per_stribeck_velocity:
+    1/v_s [s/m], taken once.
     """
     # elementary's exponential, not math.exp: it lets the kernels vectorise over lanes.
-    n, d = exp_fraction(-math.sqrt(abs(slip_vel) * (1.0 / stribeck_velocity)))
+    n, d = exp_fraction(-math.sqrt(abs(slip_vel) * per_stribeck_velocity))
     return mu_coulomb * d + (mu_static - mu_coulomb) * n, d
 
 
@@ -21,7 +22,7 @@ def stribeck(slip_vel, mu_coulomb, mu_static, stribeck_velocity):
 
     slip_vel [m/s], stribeck_velocity [m/s].
     """
-    n, d = stribeck_fraction(slip_vel, mu_coulomb, mu_static, stribeck_velocity)
+    n, d = stribeck_fraction(slip_vel, mu_coulomb, mu_static, 1.0 / stribeck_velocity)
     return n / d
 
 

@@ -10,21 +10,24 @@ def strut_force(compression, compression_rate, stiffness, damping):
     return damping * compression_rate + stiffness * compression
 
 
-def strut_acceleration(strut, mass, gravity):
+def strut_acceleration(strut, per_mass, gravity):
     """``z̈`` of eq. 1, ``m z̈ + c ż + k z = m g``, with zero lift [m/s^2].
 
-    strut: the strut force [N]; mass [kg]; gravity [m/s^2].
+    strut: the strut force [N]; per_mass: 1/m [1/kg], taken once (a product
+    costs less than a division, and a lane of its own mass would otherwise
+    divide at every evaluation); gravity [m/s^2].
     """
-    return gravity - strut * (1.0 / mass)
+    return gravity - strut * per_mass
 
 
-def tire_load(strut, wheels):
+def tire_load(strut, per_wheels):
     """Vertical load on one tire, eq. 2, ``F_R = (c ż + k z) / n`` [N].
 
     A tire cannot pull the runway up, so the load is clamped at zero (docs/model.md).
-    strut: the strut force [N]; wheels: the number of main-gear wheels [-].
+    strut: the strut force [N]; per_wheels: 1/n, the reciprocal of the number
+    of main-gear wheels [-], taken once.
     """
-    load = strut * (1.0 / wheels)
+    load = strut * per_wheels
     return load if load > 0.0 else 0.0
 
 
@@ -33,12 +36,12 @@ def static_tire_load(mass, gravity, wheels):
     return mass * gravity / wheels
 
 
-def unsprung_acceleration(strut, tire_load_, wheels, unsprung_mass, gravity):
+def unsprung_acceleration(strut, tire_load_, wheels, per_unsprung_mass, gravity):
     """``z̈_u`` of the two-mass gear, ``m_u z̈_u = m_u g + F_s - n F_R`` [m/s^2].
 
     The axles, wheels and brakes between strut and tires (docs/model.md,
     "The two-mass gear"; Milwitzky & Cook 1953). strut: F_s [N]; tire_load_:
-    F_R on one tire [N]; wheels n [-]; unsprung_mass m_u of all legs [kg];
-    gravity [m/s^2].
+    F_R on one tire [N]; wheels n [-]; per_unsprung_mass: 1/m_u, m_u the
+    unsprung mass of all legs [1/kg], taken once; gravity [m/s^2].
     """
-    return gravity + (strut - wheels * tire_load_) * (1.0 / unsprung_mass)
+    return gravity + (strut - wheels * tire_load_) * per_unsprung_mass

@@ -11,13 +11,20 @@ def spring_load(deflection, vertical_stiffness):
     return vertical_stiffness * deflection if deflection > 0.0 else 0.0
 
 
-def rolling_radius(load, radius, vertical_stiffness):
+def rolling_compliance(vertical_stiffness):
+    """``1 / (3 k_t)`` [m/N]: how much the rolling radius shrinks per newton of
+    load (eq. 8). vertical_stiffness k_t [N/m]."""
+    return 1.0 / (3.0 * vertical_stiffness)
+
+
+def rolling_radius(load, radius, compliance):
     """Effective rolling radius ``r_e = R - δ/3`` with ``δ = F_R / k_t`` [m].
 
     The linear approximation of eq. 6 (Milwitzky et al. 1955), eqs. 3-8.
-    load [N], radius: unloaded tire radius [m], vertical_stiffness [N/m].
+    load [N], radius: unloaded tire radius [m], compliance: 1/(3 k_t) [m/N]
+    (:func:`rolling_compliance`), taken once.
     """
-    return radius - load * (1.0 / (3.0 * vertical_stiffness))
+    return radius - load * compliance
 
 
 def slip_velocity(speed, radius, wheel_speed):

@@ -17,9 +17,10 @@ def wheel_inertia(tire_mass, tire_radius, rim_mass, rim_radius):
     return tire + rim
 
 
-def wheel_acceleration(friction_force, radius, inertia):
+def wheel_acceleration(friction_force, radius, per_inertia):
     """``dω/dt = F_x r_e / I`` [rad/s^2], eqs. 21-22.
 
-    friction_force [N], radius: rolling radius [m], inertia [kg m^2].
+    friction_force [N], radius: rolling radius [m], per_inertia: 1/I
+    [1/(kg m^2)], taken once.
     """
-    return friction_force * radius * (1.0 / inertia)
+    return friction_force * radius * per_inertia

@@ -1,0 +1,177 @@
+"""The compiled kernels are a set that does not grow: whichever parameters a
+grid, a campaign or an analysis varies, its batches run in one of them, and
+``spinup compile`` builds them all."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numba
+import numpy as np
+import pytest
+
+from spinup_cli import kernels, landing
+from spinup_cli.config import parse_config
+from spinup_cli.grid import grid_of
+from spinup_cli.landing import Problem, solve_points
+
+from processes import invoke
+
+SHORT = "[solver]\nduration = 0.05\n"
+# Configs that vary different sets of parameters, each set once: before, each
+# set was a kernel of its own.
+VARIED = {
+    "mass axis": '[sweep]\n"aircraft.mass" = [2.0e5, 2.5e5]\n',
+    "three axes": (
+        '[sweep]\n"friction.sigma0" = [0.8, 1.2]\n"rim.mass" = [60.0, 80.0]\n'
+        '"tire.vertical_stiffness" = [1.6e6, 1.8e6]\n'
+    ),
+    "switch and a parameter": (
+        '[aircraft]\nunsprung_mass = 8000.0\n[sweep]\n"model.vertical_load" = ["gear", "tire"]\n'
+        '"friction.mu_static" = [0.8, 0.9]\n'
+    ),
+    "two-mass axes": (
+        '[aircraft]\nunsprung_mass = 8000.0\n[model]\nvertical_load = "tire"\n'
+        '[sweep]\n"aircraft.gear_damping" = [4e6, 6e6]\n"aircraft.unsprung_mass" = [7e3, 9e3]\n'
+    ),
+    "campaign": (
+        "[campaign]\nlandings = 8\n[campaign.inputs]\n"
+        '"friction.sigma1" = { distribution = "uniform", min = 0.1, max = 0.2 }\n'
+        '"aircraft.gravity" = { distribution = "uniform", min = 9.7, max = 9.9 }\n'
+        'sink_rate = { distribution = "uniform", min = 1.0, max = 2.0 }\n'
+        '[campaign.compare]\n"model.rolling_radius" = ["dynamic", "static"]\n'
+    ),
+    "campaign compare gear": (
+        "[aircraft]\nunsprung_mass = 8000.0\n[campaign]\nlandings = 8\n[campaign.inputs]\n"
+        '"tire.mass" = { distribution = "uniform", min = 100.0, max = 120.0 }\n'
+        '[campaign.compare]\n"model.vertical_load" = ["gear", "tire"]\n'
+    ),
+    "analysis": (
+        '[sensitivity]\nsamples = 2\noutputs = ["wear"]\n[sensitivity.inputs]\n'
+        '"friction.stribeck_velocity" = { min = 10.0, max = 15.0 }\n'
+        '"aircraft.gear_stiffness" = { min = 4e6, max = 6e6 }\n'
+        '"friction.sigma2" = { min = 0.003, max = 0.005 }\n'
+    ),
+}
+
+
+@pytest.fixture
+def kernel_types(monkeypatch):
+    """The numba type of every model solve_points hands a batched kernel."""
+    seen = []
+    real = landing._integrate
+
+    def recording(model, *args):
+        seen.append(numba.typeof(model))
+        return real(model, *args)
+
+    monkeypatch.setattr(landing, "_integrate", recording)
+    return seen
+
+
+def built_types(base):
+    return {
+        numba.typeof(kernels.model_for(k, base)) for k in kernels.ALL if k.layout != "one landing"
+    }
+
+
+@pytest.mark.parametrize("name", VARIED)
+def test_every_set_of_varied_parameters_runs_one_of_the_built_kernels(name, kernel_types):
+    config = parse_config(SHORT + VARIED[name])
+    problem = Problem.from_config(config)
+    grid = grid_of(config)
+    solve_points(problem, grid.points())
+    assert kernel_types  # the recording saw the calls
+    allowed = {numba.typeof(kernels.model_for(k, problem.model)) for k in kernels.needed(problem)}
+    assert set(kernel_types) <= allowed, name
+    assert allowed <= built_types(problem.model)
+    # The kernel set is the same six for any config: the types do not depend on it.
+    assert built_types(problem.model) == built_types(kernels.baseline_model())
+
+
+def test_a_varied_parameter_runs_per_lane_and_a_shared_one_on_numbers(kernel_types):
+    config = parse_config(SHORT + VARIED["mass axis"])
+    problem = Problem.from_config(config)
+    points = grid_of(config).points()
+    solve_points(problem, points)  # the two masses in one batch
+    solve_points(problem, {name: values[:1] for name, values in points.items()})
+    per_lane, numbers = kernel_types
+    assert all(isinstance(t, numba.types.Array) for t in per_lane.types if t != numba.int64)
+    assert not any(isinstance(t, numba.types.Array) for t in numbers.types)
+
+
+def test_per_lane_parameters_give_the_bits_of_numbers():
+    """The same parameters as numbers and repeated in every lane: same bits."""
+    config = parse_config(
+        "[sweep]\nslip_ratio = [1.0, 0.3, 0.0]\nsink_rate = [1.0, 3.0]\n"
+        "touchdown_speed = [60.0, 90.0]\n"
+    )
+    problem = Problem.from_config(config)
+    points = grid_of(config).points()
+    as_numbers = solve_points(problem, points)
+    # An axis of one value per point that repeats the config's: the per-lane kernel.
+    mass = np.full(len(points["slip_ratio"]), problem.values["aircraft.mass"])
+    mass[0] = np.nextafter(mass[0], np.inf)  # one lane apart, so that the batch varies
+    per_lane = solve_points(
+        Problem(problem.values, problem.model, problem.solver, ("aircraft.mass",)),
+        {**points, "aircraft.mass": mass},
+    )
+    for name, column in as_numbers.items():
+        if name != "aircraft.mass":
+            assert np.array_equal(column[1:], per_lane[name][1:]), name
+
+
+def test_compile_builds_every_kernel_and_then_nothing_compiles(write_config, tmp_path):
+    """After `spinup compile`, runs of kinds no shipped config uses load their
+    kernels: nothing said about compiling, no file added to the cache."""
+    from spinup_cli.core.sources import cache_root
+
+    done = subprocess.run(
+        [sys.executable, "-m", "spinup_cli", "compile"], capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert kernels.missing() == ()
+    before = sorted(p for p in Path(cache_root()).rglob("*") if p.is_file())
+    runs = [
+        ("run", "configs/baseline.toml", "--set", "model.vertical_load=tire"),
+        ("sweep", write_config(SHORT + VARIED["three axes"], "axes.toml")),
+        ("sweep", write_config(SHORT + VARIED["campaign compare gear"], "campaign.toml")),
+        ("sensitivity", write_config(SHORT + VARIED["analysis"], "analysis.toml")),
+    ]
+    for number, args in enumerate(runs):
+        extra = () if args[0] == "run" else ("--output", tmp_path / f"{number}.parquet")
+        result = invoke(*args, *extra)
+        assert result.exit_code == 0, result.output
+        assert "compiling" not in result.output, result.output
+    after = sorted(p for p in Path(cache_root()).rglob("*") if p.is_file())
+    assert after == before
+    again = invoke("compile")
+    assert again.exit_code == 0 and "all 6 kernels are built" in again.output
+
+
+def test_a_command_that_would_compile_says_so_first_two_mass_included(
+    monkeypatch, write_config, tmp_path
+):
+    """The two-mass kernels not built (the others are): a sweep and a run of the
+    two-mass gear say they compile; those of the one-mass gear do not."""
+    real = kernels.is_built
+    monkeypatch.setattr(
+        kernels, "is_built", lambda kernel, base=None: kernel.kind != "two-mass" and real(kernel)
+    )
+    monkeypatch.setattr(
+        landing, "landing_kernel_cached", lambda model: type(model).__name__ != "TwoMassModel"
+    )
+    tire = '[aircraft]\nunsprung_mass = 8000.0\n[model]\nvertical_load = "tire"\n'
+    grid = "[sweep]\nslip_ratio = [1.0, 0.0]\n"
+    for text, says in ((SHORT + grid, False), (SHORT + tire + grid, True)):
+        config = write_config(text)
+        swept = invoke("sweep", config, "--output", tmp_path / "s.parquet", "--force")
+        assert swept.exit_code == 0, swept.output
+        assert ("compiling the kernels" in swept.output) == says, swept.output
+        ran = invoke("run", config)
+        assert ran.exit_code == 0, ran.output
+        assert ("compiling the one-landing kernel" in ran.output) == says, ran.output
+    # A campaign that compares the two gears needs both kinds.
+    compare = write_config(SHORT + VARIED["campaign compare gear"])
+    swept = invoke("sweep", compare, "--output", tmp_path / "c.parquet")
+    assert swept.exit_code == 0 and "compiling the kernels" in swept.output, swept.output
