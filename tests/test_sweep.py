@@ -608,6 +608,19 @@ def test_set_is_part_of_the_sweep_and_its_resume(write_config, tmp_path):
     assert meta["config_hash"] == read_metadata(direct)["config_hash"]
 
 
+class RenameRefused:
+    """os for the orchestration alone: its rename of the finished file is
+    refused, the checkpoints are still written, and the sweep stops after its
+    last one, every chunk kept."""
+
+    def __getattr__(self, name):
+        return getattr(os, name)
+
+    @staticmethod
+    def replace(source, target):
+        raise OSError(errno.EACCES, os.strerror(errno.EACCES), str(target))
+
+
 def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
     write_config, tmp_path, monkeypatch
 ):
@@ -615,15 +628,6 @@ def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
 
     config = write_config(SMALL)
     out = tmp_path / "r.parquet"
-
-    class RenameRefused:
-        # os for the orchestration alone: the checkpoints are still written.
-        def __getattr__(self, name):
-            return getattr(os, name)
-
-        @staticmethod
-        def replace(source, target):
-            raise OSError(errno.EACCES, os.strerror(errno.EACCES), str(target))
 
     monkeypatch.setattr(orchestration, "os", RenameRefused())
     result = invoke("sweep", config, "--output", out, "--quiet")
@@ -661,15 +665,6 @@ def test_resume_says_how_many_chunks_it_reuses(write_config, tmp_path, monkeypat
     command = "sensitivity" if kind == "sensitivity" else "sweep"
     out = tmp_path / "r.parquet"
     partial = tmp_path / "r.parquet.partial"
-
-    class RenameRefused:
-        # The sweep stops after its last checkpoint, every chunk kept.
-        def __getattr__(self, name):
-            return getattr(os, name)
-
-        @staticmethod
-        def replace(source, target):
-            raise OSError(errno.EACCES, os.strerror(errno.EACCES), str(target))
 
     monkeypatch.setattr(orchestration, "os", RenameRefused())
     stopped = invoke(command, config, "--output", out, "--quiet")

@@ -556,7 +556,7 @@ PARAMETERS = {
     "model.hardness": ("Pa", "tire hardness H"),
     "model.energy_wear_coefficient": ("m^3/J", "wear volume per joule of friction energy k_E"),
 }
-#: Parameter axes of strings: each value runs in a kernel of its own.
+#: Parameter axes of strings: the points of each value run in kernel calls of their own.
 SWITCH_AXES = ("model.vertical_load", "model.rolling_radius", "model.wear_slip")
 #: Parameter axes of whole numbers; all others are floats.
 INTEGER_AXES = ("aircraft.main_gear_wheels",)
