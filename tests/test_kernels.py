@@ -18,8 +18,8 @@ from spinup_cli.landing import Problem, solve_points
 from processes import invoke
 
 SHORT = "[solver]\nduration = 0.05\n"
-# Configs that vary different sets of parameters, each set once: before, each
-# set was a kernel of its own.
+# Configs that vary different sets of parameters: every one of them runs in
+# the six built kernels.
 VARIED = {
     "mass axis": '[sweep]\n"aircraft.mass" = [2.0e5, 2.5e5]\n',
     "three axes": (
@@ -44,6 +44,8 @@ VARIED = {
     "campaign compare gear": (
         "[aircraft]\nunsprung_mass = 8000.0\n[campaign]\nlandings = 8\n[campaign.inputs]\n"
         '"tire.mass" = { distribution = "uniform", min = 100.0, max = 120.0 }\n'
+        '"friction.mu_coulomb" = { distribution = "uniform", min = 0.4, max = 0.6 }\n'
+        '"rim.radius" = { distribution = "uniform", min = 0.24, max = 0.26 }\n'
         '[campaign.compare]\n"model.vertical_load" = ["gear", "tire"]\n'
     ),
     "analysis": (
@@ -134,6 +136,7 @@ def test_compile_builds_every_kernel_and_then_nothing_compiles(write_config, tmp
     before = sorted(p for p in Path(cache_root()).rglob("*") if p.is_file())
     runs = [
         ("run", "configs/baseline.toml", "--set", "model.vertical_load=tire"),
+        ("sweep", "configs/table3.toml", "--set", "model.vertical_load=tire"),
         ("sweep", write_config(SHORT + VARIED["three axes"], "axes.toml")),
         ("sweep", write_config(SHORT + VARIED["campaign compare gear"], "campaign.toml")),
         ("sensitivity", write_config(SHORT + VARIED["analysis"], "analysis.toml")),
