@@ -2,8 +2,11 @@
 grid, a campaign or an analysis varies, its batches run in one of them, and
 ``spinup compile`` builds them all."""
 
+import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numba
@@ -15,7 +18,7 @@ from spinup_cli.config import parse_config
 from spinup_cli.grid import grid_of
 from spinup_cli.landing import Problem, solve_points
 
-from processes import invoke
+from processes import alive, children, invoke, spinup
 
 SHORT = "[solver]\nduration = 0.05\n"
 # Configs that vary different sets of parameters: every one of them runs in
@@ -178,3 +181,25 @@ def test_a_command_that_would_compile_says_so_first_two_mass_included(
     compare = write_config(SHORT + VARIED["campaign compare gear"])
     swept = invoke("sweep", compare, "--output", tmp_path / "c.parquet")
     assert swept.exit_code == 0 and "compiling the kernels" in swept.output, swept.output
+
+
+def test_an_interrupted_compile_exits_130_and_stops_its_builds(tmp_path):
+    """SIGTERM (only to spinup) during `spinup compile`: exit 130 at once, the
+    builds it started killed, not waited for."""
+    env = {**os.environ, "SPINUP_CACHE_DIR": str(tmp_path / "cache")}
+    proc = spinup("compile", env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    builds = []
+    while not builds and time.monotonic() < deadline:
+        builds = children(proc.pid)  # the pool's processes: the builds have started
+        time.sleep(0.1)
+    assert builds, "no build process started"
+    time.sleep(2.0)  # inside numba's compiler
+    proc.send_signal(signal.SIGTERM)
+    started = time.monotonic()
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130, err
+    assert time.monotonic() - started < 10
+    assert "interrupted" in err
+    time.sleep(0.5)
+    assert not [pid for pid in builds if alive(pid)]

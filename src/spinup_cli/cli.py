@@ -187,7 +187,8 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
         with _interruptible():
             if not landing_kernel_cached(landing_model(config)):
                 _say(
-                    "compiling the one-landing kernel for this machine, once (15-60 s); "
+                    "compiling the one-landing kernel for this machine, once (about a "
+                    "minute); "
                     "`spinup compile` builds every kernel ahead"
                 )
             result = run_landing(config, slip, speed, sink, history=output is not None)
@@ -229,12 +230,13 @@ def compile_kernels(processes):
     axes, campaign or analysis inputs), and the one-landing kernel of `spinup
     run`. They go into the kernel cache (SPINUP_CACHE_DIR), where every later
     command loads them without compiling. `make run` and `make test` run this
-    at set-up. Kernels already built are not built again.
+    at set-up. Kernels already built are not built again. Exit status 1 if a
+    kernel cannot be built (the message says which and why).
 
     Example: spinup compile --processes 1
     """
     from .core.sources import cache_root
-    from .kernels import ALL, build, missing
+    from .kernels import ALL, BuildFailed, build, missing
 
     todo = missing(ALL)
     if not todo:
@@ -249,6 +251,9 @@ def compile_kernels(processes):
     except KeyboardInterrupt:
         _say("interrupted; kernels built so far are kept")
         sys.exit(EXIT_INTERRUPTED)
+    except BuildFailed as exc:
+        _say(f"could not build a kernel: {exc}")
+        sys.exit(EXIT_FAILED_POINTS)
     for kernel, seconds, peak in report.built:
         click.echo(f"  {kernel}: {seconds:.1f} s, peak memory {peak / 2**20:.0f} MiB")
     processes = min(len(report.built), processes or os.cpu_count() or 1)

@@ -19,8 +19,10 @@ says so first (:func:`missing`).
 """
 
 import os
+import signal
+import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from multiprocessing import get_context
 
@@ -59,12 +61,12 @@ def model_for(kernel, base):
     """A model of the types ``kernel`` is compiled for, with ``base``'s values
     (a LandingModel or TwoMassModel of numbers); the two-mass gear's unsprung
     mass, where ``base`` has none, is a placeholder."""
-    from .core.types import LandingModel, TwoMassModel, every_field_per_lane
+    from .core.types import LandingModel, every_field_per_lane, two_mass_model
 
     one_mass = LandingModel(*base[: len(LandingModel._fields)])
     if kernel.kind == "two-mass":
         unsprung = getattr(base, "unsprung_mass", 1.0)
-        model = TwoMassModel(*one_mass, unsprung_mass=unsprung, per_unsprung_mass=1.0 / unsprung)
+        model = two_mass_model(one_mass, unsprung)
     else:
         model = one_mass
     return every_field_per_lane(model, 1) if kernel.layout == "per lane" else model
@@ -116,6 +118,12 @@ def load(kernel, base=None):
         load_batched_kernel(model)
 
 
+def _ignore_interrupts():
+    # In a build process: the parent decides when to stop (Ctrl-C reaches the
+    # whole process group) and kills the builds it no longer wants.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _build_one(kernel):
     """In a worker process of its own: load ``kernel``, timed; ``(s, peak
     resident memory of the process [bytes])``."""
@@ -124,7 +132,12 @@ def _build_one(kernel):
     start = time.perf_counter()
     load(kernel)
     seconds = time.perf_counter() - start
-    return seconds, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return seconds, peak if sys.platform == "darwin" else peak * 1024  # Linux: KiB
+
+
+class BuildFailed(RuntimeError):
+    """A kernel could not be built: the message names it and the reason."""
 
 
 @dataclass(frozen=True)
@@ -140,20 +153,71 @@ _ORDER = ("per lane", "numbers", "one landing")
 def build(kernels=ALL, processes=None):
     """Build those of ``kernels`` that are not built yet, each in a spawned
     process of its own, at most ``processes`` (default: the CPU count) at a
-    time.
+    time. Raises :class:`BuildFailed`; an interrupt kills the builds.
 
     A process per kernel keeps each build's memory to one kernel's: numba
     holds every library it compiled until its process ends. Callees the
     kernels share are compiled by whichever needs them first and saved to
-    numba's cache, where later builds may load them.
+    numba's cache, where later builds may load them. Builds at the same time
+    write the index of a function they share without a lock, so an entry can
+    be lost: a kernel still missing afterwards is built once more, alone.
     """
-    todo = sorted(missing(kernels), key=lambda k: _ORDER.index(k.layout))
     start = time.perf_counter()
-    if not todo:
-        return BuildReport((), 0.0)
-    workers = max(1, min(len(todo), processes or os.cpu_count() or 1))
-    context = get_context("spawn")
-    with ProcessPoolExecutor(workers, mp_context=context, max_tasks_per_child=1) as pool:
-        results = list(pool.map(_build_one, todo))
-    built = tuple((kernel, s, peak) for kernel, (s, peak) in zip(todo, results, strict=True))
+    todo = sorted(missing(kernels), key=lambda k: _ORDER.index(k.layout))
+    built = _build_in_processes(todo, processes)
+    again = missing(todo)
+    if again:
+        built += _build_in_processes(again, 1)
+    left = missing(todo)
+    if left:
+        raise BuildFailed(
+            f"{', '.join(map(str, left))}: built, but not found in the kernel cache "
+            "afterwards; check that the cache folder (SPINUP_CACHE_DIR) keeps its files"
+        )
     return BuildReport(built, time.perf_counter() - start)
+
+
+def _build_in_processes(todo, processes):
+    """``((kernel, s, peak bytes), ...)`` of ``todo``, each built in a process."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    from .cancel import POLL, deferred_signals
+
+    if not todo:
+        return ()
+    workers = max(1, min(len(todo), processes or os.cpu_count() or 1))
+    pool = ProcessPoolExecutor(
+        workers,
+        mp_context=get_context("spawn"),
+        max_tasks_per_child=1,
+        initializer=_ignore_interrupts,
+    )
+    futures = {pool.submit(_build_one, kernel): kernel for kernel in todo}
+    results = {}
+    finished = False
+    try:
+        # Ctrl-C and SIGTERM act only between waits (cancel.deferred_signals).
+        with deferred_signals() as deliver:
+            pending = set(futures)
+            while pending:
+                done, pending = wait(pending, timeout=POLL, return_when=FIRST_COMPLETED)
+                deliver()
+                for future in done:
+                    kernel = futures[future]
+                    try:
+                        results[kernel] = future.result()
+                    except BrokenProcessPool:
+                        raise BuildFailed(
+                            f"{kernel}: its build process died (out of memory?); "
+                            "try spinup compile --processes 1"
+                        ) from None
+                    except Exception as exc:  # noqa: BLE001 - any failure, said as one line
+                        reason = " ".join(f"{type(exc).__name__}: {exc}".split())
+                        raise BuildFailed(f"{kernel}: {reason}") from None
+        finished = True
+    finally:
+        if not finished:
+            for process in list((getattr(pool, "_processes", None) or {}).values()):
+                process.kill()
+        pool.shutdown(wait=finished, cancel_futures=True)
+    return tuple((kernel, *results[kernel]) for kernel in todo)

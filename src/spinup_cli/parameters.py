@@ -20,7 +20,7 @@ from .core.types import (
     RADIUS_STATIC,
     LandingModel,
     SolverSettings,
-    TwoMassModel,
+    two_mass_model,
 )
 from .physics import gear, tire, wheel
 from .physics.wear import WEAR_SLIP_MODES
@@ -225,8 +225,7 @@ def model_from_values(values):
         wear_slip_mode=WEAR_SLIP_MODES.index(values["model.wear_slip"]),
     )
     if model.load_mode == LOAD_TIRE:
-        unsprung = _number(values["aircraft.unsprung_mass"])
-        return TwoMassModel(*model, unsprung_mass=unsprung, per_unsprung_mass=1.0 / unsprung)
+        return two_mass_model(model, _number(values["aircraft.unsprung_mass"]))
     return model
 
 

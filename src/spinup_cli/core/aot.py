@@ -8,8 +8,9 @@ compiler (``numba.pycc``) links the very code of the cached kernel, numba's
 runtime with it, into an extension module that imports in a millisecond and
 computes the same bits (tests/core/test_aot.py).
 
-The module is built once, by the first sweep that needs it, into a folder
-named by everything its machine code depends on (:func:`build_key`). It needs
+The module is built once, by ``spinup compile`` (kernels.py) or else by the
+first sweep that needs it, into a folder named by everything its machine
+code depends on (:func:`build_key`). It needs
 a C compiler and Python's headers; where it cannot be built, the reason is
 written into that folder, once, and the kernels run from numba's cache as
 before. ``SPINUP_AOT=0`` keeps to numba's cache.
@@ -64,8 +65,9 @@ def varying(model):
     """The fields of a model that hold one value per landing (core.lanes), after
     the model's class where it is not a LandingModel (a TwoMassModel).
 
-    Each such key is a kernel of its own, and a module of its own: a
-    parameter sweep loads its kernel without numba too.
+    Each key is a kernel of its own and a module of its own; the models the
+    package passes (kernels.py) have four: none or every float field per
+    lane, for each kind of model.
     """
     if model is None:
         return ()

@@ -95,6 +95,12 @@ TwoMassModel = namedtuple(
 )
 
 
+def two_mass_model(model, unsprung_mass):
+    """The :class:`TwoMassModel` of a :class:`LandingModel`'s values and the
+    unsprung mass m_u [kg] (a number, or an array of one value per point)."""
+    return TwoMassModel(*model, unsprung_mass=unsprung_mass, per_unsprung_mass=1.0 / unsprung_mass)
+
+
 class SolverSettings(NamedTuple):
     """Integrator settings: Dormand-Prince 5(4), adaptive or fixed step."""
 
