@@ -74,7 +74,7 @@ table3: results/table3.parquet
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench.py
 
-# ---- the paper (issue 4): tables, figures, report; outputs are committed.
+# ---- the paper: tables, figures, report; outputs are committed.
 # The environment stamp is a prerequisite: a fresh set-up (or a changed
 # pyproject) rebuilds every output once, whatever mtimes git checked out.
 PAPER := $(BIN)/python -m spinup_cli.paper

@@ -1,5 +1,5 @@
 """The Python API: every entry point works repeatedly, both ways of importing,
-with a path or a config object (issue 13)."""
+with a path or a config object."""
 
 import subprocess
 import sys

@@ -1,4 +1,4 @@
-"""Sampled landing campaigns and their statistics (issue 15)."""
+"""Sampled landing campaigns and their statistics."""
 
 import json
 import math

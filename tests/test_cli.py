@@ -1,4 +1,4 @@
-"""The command line: run, check, show, --version, and bad input (issues 2, 3)."""
+"""The command line: run, check, show, --version, and bad input."""
 
 import json
 import math

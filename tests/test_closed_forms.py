@@ -1,4 +1,4 @@
-"""docs/model.md's 'checks that need no paper': energy and the Coulomb skid (issue 2).
+"""docs/model.md's 'checks that need no paper': energy and the Coulomb skid.
 
 With a constant load and radius and |μ| held at the friction limit through the
 whole skid, the slip velocity falls linearly: dv_r/dt = -μ F_R r_e^2 / I.

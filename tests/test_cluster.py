@@ -1,4 +1,4 @@
-"""`spinup sweep --scheduler`: a real Dask cluster on 127.0.0.1 (issue 6).
+"""`spinup sweep --scheduler`: a real Dask cluster on 127.0.0.1.
 
 Every output is held to the bytes of a local sweep of the same config.
 """

@@ -1,4 +1,4 @@
-"""The repository explains itself: no path outside it, docs examples that run (issue 18)."""
+"""The repository explains itself: no path outside it, docs examples that run."""
 
 import re
 import subprocess

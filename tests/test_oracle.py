@@ -1,4 +1,4 @@
-"""The project's solver against an independent DOP853 solution (issue 2)."""
+"""The project's solver against an independent DOP853 solution."""
 
 import math
 

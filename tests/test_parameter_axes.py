@@ -1,4 +1,4 @@
-"""Parameter axes of [sweep]: any parameter by its dotted name, and the switches (issue 14)."""
+"""Parameter axes of [sweep]: any parameter by its dotted name, and the switches."""
 
 import itertools
 import json

@@ -1,4 +1,4 @@
-"""Derived values of docs/model.md from the baseline config (issue 2)."""
+"""Derived values of docs/model.md from the baseline config."""
 
 import math
 

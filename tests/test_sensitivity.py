@@ -1,4 +1,4 @@
-"""Global sensitivity analysis (issue 16): SALib's sample through the sweep
+"""Global sensitivity analysis: SALib's sample through the sweep
 machinery, and its indices held against closed forms and written-out estimators."""
 
 import json

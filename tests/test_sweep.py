@@ -1,4 +1,4 @@
-"""`spinup sweep`: fan-out, checkpoints, resume, failures, metadata (issue 3)."""
+"""`spinup sweep`: fan-out, checkpoints, resume, failures, metadata."""
 
 import errno
 import json

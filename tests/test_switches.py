@@ -1,4 +1,4 @@
-"""Each model switch of docs/model.md changes what it should and nothing else (issue 2)."""
+"""Each model switch of docs/model.md changes what it should and nothing else."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""A Dask distributed cluster as a sweep backend (issue 6).
+"""A Dask distributed cluster as a sweep backend.
 
 The same chunks as a local sweep (:class:`~spinup_cli.chunks.ChunkPlan`), one
 Dask task each, so a chunk costs seconds against Dask's millisecond per-task

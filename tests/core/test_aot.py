@@ -1,4 +1,4 @@
-"""The prebuilt batched kernel (core.aot) against numba's own (issue 5)."""
+"""The prebuilt batched kernel (core.aot) against numba's own."""
 
 import os
 import subprocess

@@ -1,4 +1,4 @@
-"""The batched kernel against the one-landing kernel (issue 5)."""
+"""The batched kernel against the one-landing kernel."""
 
 import os
 import subprocess

@@ -1,4 +1,4 @@
-"""The Dormand-Prince kernel against closed forms (issue 2).
+"""The Dormand-Prince kernel against closed forms.
 
 The gear alone (eq. 1) is a linear oscillator with a closed-form solution. With
 the static load, the static radius and zero initial slip the wheel never

@@ -1,4 +1,4 @@
-"""The paper's analysis: fits, sensitivities, comparisons (issue 4)."""
+"""The paper's analysis: fits, sensitivities, comparisons."""
 
 import numpy as np
 import pandas as pd

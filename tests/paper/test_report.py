@@ -1,4 +1,4 @@
-"""The report and figures come from the package's own runs (issue 4)."""
+"""The report and figures come from the package's own runs."""
 
 import json
 import re

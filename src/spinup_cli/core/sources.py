@@ -1,7 +1,7 @@
 """Which source files the compiled kernels are built from, and their digest.
 
 Importable without numba: a Dask client compares this digest with its workers'
-before a sweep (issue 6), and :mod:`._jit` and :mod:`.aot` name their cache
+before a sweep, and :mod:`._jit` and :mod:`.aot` name their cache
 folders by it.
 """
 
