@@ -100,8 +100,8 @@ def _exit_with_parent(parent):
     os._exit(1)
 
 
-def load_kernels(problem, grid):
-    """Load every batched kernel the grid's points may need (kernels.needed);
+def load_kernels(problem):
+    """Load every batched kernel ``problem``'s points may need (kernels.needed);
     compiles those that are not built.
 
     In the main thread, before any worker starts: Ctrl-C reaches a compile
@@ -137,7 +137,7 @@ def _init_worker(problem, grid, plan, parent):
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
     _WORKER.update(problem=problem, grid=grid, plan=plan)
-    load_kernels(problem, grid)
+    load_kernels(problem)
     # What loading made lives as long as the process: keep the garbage
     # collector off it, here and in the interpreter's last collection at exit,
     # which would otherwise walk it for 0.2 s while the parent waits.
@@ -201,7 +201,7 @@ class LocalProcesses:
         return bool(missing(needed(problem), problem.model))
 
     def prepare(self, problem, grid):
-        load_kernels(problem, grid)
+        load_kernels(problem)
 
     def solve(self, problem, grid, plan, chunks):
         if not len(chunks):
@@ -228,7 +228,7 @@ class LocalProcesses:
         # Loaded before the fork, so that forked workers have them too (the
         # processes are forked before this process starts its thread), and so
         # that spawned ones find them cached.
-        load_kernels(problem, grid)
+        load_kernels(problem)
         here = ThreadPoolExecutor(max_workers=1)
         there = ProcessPoolExecutor(
             max_workers=self.workers - 1,

@@ -316,7 +316,7 @@ def _estimate_time(config, grid):
             f"not estimated: {len(unbuilt)} of the kernels it needs "
             f"({'; '.join(map(str, unbuilt))}) are not built yet; `spinup compile` builds them"
         )
-    load_kernels(problem, grid)
+    load_kernels(problem)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
     on = f"on {workers} worker{'s' if workers > 1 else ''}"
     # The landings run in a thread (Ctrl-C is heard meanwhile), stopped by the

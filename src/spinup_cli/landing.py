@@ -304,15 +304,20 @@ def solve_points(problem, points, width=None, abort=None):
     return _columns(problem, points, values, omega0, real, ints)
 
 
+def _no_time():
+    """Solver settings of a landing of no duration: the types of every run's
+    settings, and no step taken, to load (or compile) a kernel."""
+    from .config import Config
+
+    return solver_settings(Config())._replace(duration=0.0)
+
+
 def load_batched_kernel(model):
     """Load the batched kernel of ``model``'s types into this process,
     compiling (and building) it if it is not built: by solving one landing
     for no time."""
-    from .config import Config
-
-    nothing = solver_settings(Config())._replace(duration=0.0)
     one = np.ones(1)
-    _integrate(model, nothing, one, one, one, None, AbortFlag())
+    _integrate(model, _no_time(), one, one, one, None, AbortFlag())
 
 
 def batched_kernel_ready(model):
@@ -379,11 +384,9 @@ def landing_kernel_cached(model):
 def load_landing_kernel(model):
     """Load the one-landing kernel of ``model``'s kind, compiling it if need be:
     a landing of no duration has the same types and takes no step."""
-    from .config import Config
     from .core.dopri import landing_kernel
 
-    nothing = solver_settings(Config())._replace(duration=0.0)
-    landing_kernel(model)(model, nothing, 1.0, 1.0, 0.0, False, AbortFlag().array)
+    landing_kernel(model)(model, _no_time(), 1.0, 1.0, 0.0, False, AbortFlag().array)
 
 
 def run_landing(
