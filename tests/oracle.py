@@ -105,10 +105,16 @@ def landing(
     between its neighbours."""
     rhs, contact, y0 = model(s0, v, sink, vertical_load, limit, p, energy=True)
 
-    def spun_up(t, y):
-        return abs(contact(y)[2]) - 0.01
+    # The band |λ| <= 0.01 is entered through one of its edges: from above at
+    # λ = +0.01, from below at λ = -0.01. Both are events, so that a step
+    # that crosses the band whole still finds where it entered.
+    def from_above(t, y):
+        return contact(y)[2] - 0.01
 
-    spun_up.direction = -1
+    def from_below(t, y):
+        return contact(y)[2] + 0.01
+
+    from_above.direction, from_below.direction = -1, 1
     sol = solve_ivp(
         rhs,
         (0, duration),
@@ -116,14 +122,15 @@ def landing(
         method="DOP853",
         rtol=rtol,
         atol=atol,
-        events=spun_up,
+        events=(from_above, from_below),
         dense_output=True,
     )
     assert sol.success, sol.message
+    entries = np.concatenate(sol.t_events)
     if abs(contact(y0)[2]) <= 0.01:
         t_spin = 0.0
     else:
-        t_spin = sol.t_events[0][0] if len(sol.t_events[0]) else float("nan")
+        t_spin = entries.min() if len(entries) else float("nan")
     times = np.union1d(sol.t, np.linspace(0, duration, 20001))
 
     def quantities(t):

@@ -26,6 +26,7 @@ COLUMN_UNITS = {
     "peak_drag": "N",
     "peak_drag_time": "s",
     "peak_load_time": "s",
+    "peak_strut_compression": "m",
     "drag_ratio": "-",
     "appendix_d_drag": "N",
     "friction_energy": "J",
@@ -34,6 +35,7 @@ COLUMN_UNITS = {
     "rejected_steps": "-",
     "status": "-",
     "tire_bottomed": "-",
+    "strut_bottomed": "-",
 }
 
 
@@ -55,6 +57,8 @@ COLUMN_DESCRIPTIONS = {
     "peak_drag": "largest drag |F_x| = |mu| F_R of the solution",
     "peak_drag_time": "when peak_drag occurs, from touchdown",
     "peak_load_time": "when the vertical load first reaches peak_load, from touchdown",
+    "peak_strut_compression": "largest compression of the strut (of the aircraft against the "
+    "unsprung mass on the two-mass gear); NaN under vertical_load = ramp, which has no strut",
     "drag_ratio": "peak_drag / peak_load",
     "appendix_d_drag": "the spin-up drag of 14 CFR 23 Appendix D, (1/r_e) sqrt(2 I (V_H - V_c) "
     "n F_Vmax / t_s) from this row's peak_load and peak_load_time, capped at 0.8 F_Vmax",
@@ -66,6 +70,8 @@ COLUMN_DESCRIPTIONS = {
     "status": '"ok", or why the point failed (its physical results are then NaN)',
     "tire_bottomed": "the deflection F_R / k_t exceeded the tire's section (tire radius less "
     "rim radius) at the peak load: past the model's validity; false for a failed point",
+    "strut_bottomed": "the strut's compression went past its stroke (strut.stroke, more than "
+    "the solver's rtol of it): false where no stroke is given, and for a failed point",
 }
 
 
@@ -100,20 +106,6 @@ OPTIONAL_COLUMNS = {
     "energy_wear_volume": (("model.energy_wear_coefficient",),),
     "energy_rubber_mass": (("model.energy_wear_coefficient",), ("tire.tread_density",)),
 }
-
-
-#: The kernel's real outputs per landing, in the order it writes them (core.batch).
-REAL_OUTPUTS = (
-    "wear",
-    "spinup_time",
-    "peak_load",
-    "peak_friction",
-    "peak_drag",
-    "peak_drag_time",
-    "peak_load_time",
-    "friction_energy",
-    "final_wheel_speed",
-)
 
 
 def result_columns(config, varied=None):
@@ -169,7 +161,7 @@ def column_kind(name):
     """``"string"``, ``"bool"``, ``"int"`` or ``"float"``: how a column is stored."""
     if name == "status" or name in STRING_AXES:
         return "string"
-    if name == "tire_bottomed":
+    if name in ("tire_bottomed", "strut_bottomed"):
         return "bool"
     if name in ("steps", "rejected_steps", "landing") or name in INTEGER_AXES:
         return "int"

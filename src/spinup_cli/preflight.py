@@ -286,3 +286,165 @@ def campaign_warnings(config):
 
 def format_axis_value(value):
     return f"{value:g}" if isinstance(value, numbers.Number) else str(value)
+
+
+def tolerance_warnings(config, point):
+    """Sentences on each state whose absolute tolerance is coarser than its
+    natural size at ``point`` (:func:`derived_point`): there the step control
+    holds nothing of it (docs/model.md, "Tolerances").
+
+    The sizes: the strut's static compression m g / k, the sink rate, the
+    rolling wheel's speed v / r_e, the bristle's deflection μ_C / σ0 (its
+    atol is atol / σ0) and, on the two-mass gear, the tires' static
+    deflection (m + m_u) g / (n k_t).
+    """
+    from .solve.model import derived_values
+
+    at = config_at_point(config, point)
+    a, s = at.aircraft, at.solver
+    if s.method == "fixed":
+        return []  # a fixed step's error is checked against them, not controlled
+    derived = derived_values(at)
+    load = at.model.vertical_load
+    sizes = []
+    if load != "ramp":  # the ramp's gear rows hold the clock
+        sizes.append(
+            (
+                "the strut's static compression m g / k",
+                a.mass * a.gravity / a.gear_stiffness,
+                "m",
+                1.0,
+            )
+        )
+        if at.landing.sink_rate > 0:
+            sizes.append(("the sink rate", at.landing.sink_rate, "m/s", 1.0))
+    sizes.append(
+        ("the rolling wheel's speed v / r_e", derived["zero_slip_wheel_speed"], "rad/s", 1.0)
+    )
+    f = at.friction
+    sizes.append(
+        ("the bristle deflection mu_C / sigma0", f.mu_coulomb / f.sigma0, "m", 1.0 / f.sigma0)
+    )
+    if load == "tire":
+        deflection = (a.mass + a.unsprung_mass) * a.gravity
+        deflection /= a.main_gear_wheels * at.tire.vertical_stiffness
+        sizes.append(("the tires' static deflection (m + m_u) g / (n k_t)", deflection, "m", 1.0))
+    said = []
+    for what, size, unit, per in sizes:
+        atol = s.atol * per
+        if atol > size:
+            said.append(
+                f"[solver] atol = {s.atol:g} gives {what} an absolute tolerance of "
+                f"{atol:.3g} {unit}, coarser than its size of {size:.3g} {unit} "
+                f"(at {point_text(point)}): the step control holds nothing of it; lower "
+                "[solver] atol"
+            )
+    return said
+
+
+# Which end of an input compresses the strut the most: the worst corner for
+# strut.stroke (corner_landing_warnings). Inputs not named take their first value.
+STRUT_WORST_END = {
+    "sink_rate": max,
+    "aircraft.mass": max,
+    "aircraft.gravity": max,
+    "aircraft.gear_stiffness": min,
+    "aircraft.gear_damping": min,
+    "tire.vertical_stiffness": max,
+    "strut.stroke": min,
+}
+
+
+# Corner landings check runs at most: one per combination of the names
+# (presets, switches) a config's rows take.
+MAX_CORNERS = 16
+
+
+def _corner_values(config):
+    """Each name a config's rows vary (the landing axes too) -> the values it
+    reaches: a grid's axis ends (each name of a switch or preset axis), a
+    campaign's or an analysis's :func:`_reach`."""
+    from .axes import AXES, STRING_AXES, axis_extremes
+
+    spec = config.sampled
+    if spec is None:
+        reach = {name: axis_extremes(config.axis(name)) for name in AXES}
+        for name, values in config.parameter_axes.items():
+            reach[name] = tuple(values) if name in STRING_AXES else axis_extremes(values)
+        return reach
+    reach = {name: (getattr(config.landing, name),) for name in AXES}
+    given = {**spec.inputs, **dict([spec.compare] if spec.compare else [])}
+    reach.update((name, tuple(_reach(value)[0])) for name, value in given.items())
+    return reach
+
+
+def _corner_points(reach, worst):
+    """Points, name -> array, of the corner where each number takes its worst
+    end (``worst``: name -> max or min; others their first value) and each
+    name (a switch, a preset) each of its values, up to MAX_CORNERS."""
+    import itertools
+
+    from .axes import STRING_AXES, axis_array
+
+    names = [name for name in reach if name in STRING_AXES]
+    fixed = {
+        name: worst[name](values) if name in worst else values[0]
+        for name, values in reach.items()
+        if name not in STRING_AXES
+    }
+    combos = list(itertools.islice(itertools.product(*(reach[n] for n in names)), MAX_CORNERS))
+    points = {name: axis_array(name, [value] * len(combos)) for name, value in fixed.items()}
+    for i, name in enumerate(names):
+        points[name] = axis_array(name, [combo[i] for combo in combos])
+    return points, fixed
+
+
+def corner_landing_warnings(config):
+    """Sentences on the landings at the config's worst corners, run now: the
+    corner that loads the tire hardest (solve.model.WORST_END) and the one
+    that compresses the strut the most (:data:`STRUT_WORST_END`). Warned:
+    a landing that fails (the tire through the runway, below its rim, the
+    wheel turning backwards), and a strut past its stroke (strut.stroke).
+    None when the kernels it needs are not built (check says so)."""
+    from .execution.chunks import load_kernels
+    from .solve.kernels import missing, needed
+    from .solve.model import WORST_END
+    from .solve.points import Problem, solve_points
+
+    problem = Problem.from_config(config)
+    if missing(needed(problem), problem.model):
+        return []
+    load_kernels(problem)
+    reach = _corner_values(config)
+    said = []
+    for kind, worst in (("loads the tire hardest", {"sink_rate": max, **WORST_END}),
+                        ("compresses the strut most", STRUT_WORST_END)):  # fmt: skip
+        points, fixed = _corner_points(reach, worst)
+        rows = solve_points(problem, points)
+        where = ", ".join(_named(name, value) for name, value in fixed.items())
+        for i, status in enumerate(rows["status"]):
+            named = [f"{name} = {points[name][i]}" for name in points if name not in fixed]
+            at = ", ".join([where, *named]) if where else ", ".join(named)
+            if status != "ok":
+                said.append(f"the landing at the corner that {kind} ({at}) fails: {status}")
+            elif kind.startswith("compresses") and rows["strut_bottomed"][i]:
+                stroke = _stroke_at(config, points, i)
+                said.append(
+                    f"the landing at the corner that {kind} ({at}) compresses the strut "
+                    f"{rows['peak_strut_compression'][i]:.3g} m, past its stroke of "
+                    f"{stroke:.3g} m (strut.stroke): a real strut would bottom, which the "
+                    "linear strut does not know; such points are marked strut_bottomed"
+                )
+    return said
+
+
+def _stroke_at(config, points, i):
+    """The stroke [m] of corner point ``i``: its axis's or input's, its
+    preset's, or the config's."""
+    from .axes import PRESET_AXIS
+
+    if "strut.stroke" in points:
+        return points["strut.stroke"][i]
+    if PRESET_AXIS in points:
+        return config.preset_levels[points[PRESET_AXIS][i]]["strut.stroke"]
+    return config.strut.stroke

@@ -55,8 +55,8 @@ def test_the_design_landing_keeps_to_the_stroke_and_the_design_factor(name, desi
     # The equivalent strut uses its whole stroke by construction: the kernel's
     # two-mass gear must agree with the design drop, solved apart (eigenvalues).
     strut = history["strut_compression"].max()
-    assert strut <= d["stroke"] * (1 + 1e-6)
-    assert strut >= d["stroke"] * (1 - 1e-4)
+    assert strut <= p["strut.stroke"] * (1 + 1e-6)
+    assert strut >= p["strut.stroke"] * (1 - 1e-4)
     factor = summary["peak_load"] * p["aircraft.main_gear_wheels"]
     factor /= p["aircraft.mass"] * p["aircraft.gravity"]
     assert factor <= d["design_load_factor"] * (1 + 1e-6)

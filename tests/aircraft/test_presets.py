@@ -28,12 +28,12 @@ PUBLISHED = {
     "B744": (16, "H49x19-22"),
 }
 
-# Every key of [aircraft], [tire] and [rim] the model takes, as the sweepable
+# Every key of [aircraft], [strut], [tire] and [rim] the model takes, as the sweepable
 # parameters name them, but the preset itself and the optional tread density.
 MODEL_KEYS = tuple(
     name
     for name in PARAMETERS
-    if name.partition(".")[0] in ("aircraft", "tire", "rim")
+    if name.partition(".")[0] in ("aircraft", "strut", "tire", "rim")
     and name not in ("aircraft.preset", "tire.tread_density")
 )
 SI_UNITS = {si for _, si in presets.UNITS.values()} | {"N/m", "N s/m", "kg m^2"}

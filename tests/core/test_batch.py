@@ -9,11 +9,11 @@ import llvmlite.binding as llvm
 import numpy as np
 import pytest
 
-from spinup_cli.columns import REAL_OUTPUTS
 from spinup_cli.config.load import parse_config
 from spinup_cli.core.batch import points_kernel
 from spinup_cli.core.dopri import landing_kernel
 from spinup_cli.core.types import (
+    REAL_OUTPUTS,
     STATUS_FIXED_STEP_ERROR,
     STATUS_MAX_STEPS,
     STATUS_MIN_STEP,
@@ -48,9 +48,8 @@ ALL_STATUSES = {
 
 def single(p, s, speed, sink, omega0):
     """One landing by the one-landing kernel, its results in the batched kernel's order."""
-    stats, counts, _, state = landing_kernel(p)(p, s, speed, sink, omega0, False, NO_ABORT)
-    spin, peaks = stats[3], (stats[0], stats[1], stats[2], stats[4], stats[5])
-    return np.array([state[4], spin, *peaks, state[5], state[2]]), counts
+    real, counts, _, _ = landing_kernel(p)(p, s, speed, sink, omega0, False, NO_ABORT)
+    return real, counts
 
 
 def mixed_batch(n, seed, width, model='[model]\nfriction_limit = "none"\n'):

@@ -16,7 +16,7 @@ import pytest
 from spinup_cli.config.load import parse_config
 from spinup_cli.core.control import FRACTION_ATOL_MIN, error_norms
 from spinup_cli.core.dopri import integrate_landing
-from spinup_cli.core.rhs import FRICTION_ENERGY, ONE_MASS, STATE_SIZE, TWO_MASS, UNSPRUNG
+from spinup_cli.core.rhs import BRISTLE, FRICTION_ENERGY, ONE_MASS, STATE_SIZE, TWO_MASS, UNSPRUNG
 from spinup_cli.core.tableau import ERROR
 from spinup_cli.solve.landing import run_landing
 from spinup_cli.solve.points import Problem
@@ -188,13 +188,13 @@ def test_the_abort_flag_stops_a_long_landing_at_once():
 
 
 @compiled
-def one_mass_norms(Y, Y_new, K, h, atol, rtol, err, check):
-    error_norms(Y, Y_new, K, h, atol, rtol, err, check, ONE_MASS)
+def one_mass_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check):
+    error_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check, ONE_MASS)
 
 
 @compiled
-def two_mass_norms(Y, Y_new, K, h, atol, rtol, err, check):
-    error_norms(Y, Y_new, K, h, atol, rtol, err, check, TWO_MASS)
+def two_mass_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check):
+    error_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check, TWO_MASS)
 
 
 def norm_inputs(rows, lanes=64, seed=7):
@@ -219,14 +219,19 @@ def norm_inputs(rows, lanes=64, seed=7):
     K[:, 0, 3] = 1e200  # error terms that overflow a product
     K[:, 2, half + 3] = 1e200
     K[6, 0, 4] = np.nan  # the derivative at the step's end (SOLUTION)
-    return Y, Y_new, K, h, atol, rtol
+    # The bristle row's own atol, atol / sigma0 for sigma0 over five decades.
+    bristle_atol = atol / 10.0 ** rng.uniform(-1, 4, lanes)
+    return Y, Y_new, K, h, atol, rtol, bristle_atol
 
 
-def rms_norm(Y, Y_new, K, h, atol, rtol):
-    """The RMS of h e_i / s_i over the weighed rows, computed a row at a time."""
+def rms_norm(Y, Y_new, K, h, atol, rtol, bristle_atol):
+    """The RMS of h e_i / s_i over the weighed rows, computed a row at a time,
+    the bristle row's scale from its own atol."""
     weighed = [i for i in range(Y.shape[0]) if i != FRICTION_ENERGY]
     e = np.einsum("s,sil->il", ERROR, K)[weighed]
-    scale = (atol + rtol * np.maximum(abs(Y), abs(Y_new)))[weighed]
+    row_atol = np.tile(atol, (Y.shape[0], 1))
+    row_atol[BRISTLE] = bristle_atol
+    scale = (row_atol + rtol * np.maximum(abs(Y), abs(Y_new)))[weighed]
     with np.errstate(over="ignore", invalid="ignore"):
         return np.sqrt(np.mean((h * e / scale) ** 2, axis=0))
 

@@ -33,7 +33,8 @@ def ramp_config(rise_time, max_step=1e-4):
         'rolling_radius = "static"\nfriction_limit = "none"\n'
         f"[friction]\nsigma0 = 1000.0\nsigma1 = 0.0\nsigma2 = 0.0\n"
         f"mu_coulomb = {N}\nmu_static = {N}\n"
-        f"[solver]\nrtol = 1e-10\natol = 1e-10\nmax_step = {max_step}\nduration = 0.4\n"
+        # atol in the rows' natural sizes: the bristle row's is atol / sigma0 = 1e-10 m.
+        f"[solver]\nrtol = 1e-10\natol = 1e-7\nmax_step = {max_step}\nduration = 0.4\n"
     )
 
 

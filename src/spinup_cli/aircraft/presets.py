@@ -233,7 +233,7 @@ def _derive(v):
         "aircraft.unsprung_mass",
         "tire.vertical_stiffness",
         "design_sink_rate",
-        "stroke",
+        "strut.stroke",
     )
     similarity = (
         "mass by envelope volume from the reference tire",
@@ -256,6 +256,16 @@ def _derive(v):
             "tire.mass",
             "rim.mass",
             "brake_to_wheel_mass",
+        ),
+        "strut.stroke": _entry(
+            stroke,
+            "m",
+            "Currey's stroke equation with lift = weight",
+            "design_sink_rate",
+            "shock_absorber_efficiency",
+            "reaction_factor",
+            "tire_efficiency",
+            "tire.vertical_stiffness",
         ),
         "tire.radius": _entry(
             radius,
@@ -281,6 +291,14 @@ def _derive(v):
             "rim.mass",
             "rim.radius",
         ),
+        # The gear the strut above is designed on: a preset lands on it unless
+        # a config names another vertical_load (docs/aircraft.md).
+        "model.vertical_load": Entry(
+            "tire",
+            "-",
+            "the two-mass gear of docs/model.md, on which the equivalent strut is designed "
+            "(eq. 2 would load the tire with the damper's whole force at touchdown)",
+        ),
     }
     design = {
         "rated_deflection": _entry(deflection, "m", *deflection_how),
@@ -289,16 +307,6 @@ def _derive(v):
             "m",
             "the static load m g / n on the linear tire",
             "landing_mass",
-            "tire.vertical_stiffness",
-        ),
-        "stroke": _entry(
-            stroke,
-            "m",
-            "Currey's stroke equation with lift = weight",
-            "design_sink_rate",
-            "shock_absorber_efficiency",
-            "reaction_factor",
-            "tire_efficiency",
             "tire.vertical_stiffness",
         ),
         "design_load_factor": _entry(
@@ -316,7 +324,7 @@ def _derive(v):
             "-",
             "the energy balance without lift at the stated efficiencies",
             "design_sink_rate",
-            "stroke",
+            "strut.stroke",
             "shock_absorber_efficiency",
             "tire_efficiency",
             "tire.vertical_stiffness",

@@ -8,11 +8,13 @@ import click
 from ..preflight import (
     campaign_warnings,
     config_at_point,
+    corner_landing_warnings,
     corner_warnings,
     derived_point,
     estimate_time,
     format_axis_value,
     point_text,
+    tolerance_warnings,
 )
 from .common import CONFIG, SET, format_size, interruptible, load_config_or_exit, say
 from .status_codes import EXIT_INTERRUPTED
@@ -56,6 +58,12 @@ def check(config_path, overrides, points):
         roles = {name: f"an input of {kind}" for name in config.sampled.inputs}
         if config.sampled.compare:
             roles[config.sampled.compare[0]] = f"the compare key of {kind}"
+    # What a preset chooses beyond the aircraft: the gear it lands on.
+    preset_given = {}
+    if config.presets_used() and "model.vertical_load" not in config.preset_overridden:
+        preset_given["model.vertical_load"] = (
+            "the presets' gear: the two-mass gear their struts are designed on (docs/aircraft.md)"
+        )
     for table, values in config.resolved().items():
         if table in ("sweep", "grid_order"):
             continue
@@ -67,6 +75,8 @@ def check(config_path, overrides, points):
                 click.echo(f"  # {key}: {roles[f'{table}.{key}']}")
             elif value is None:
                 click.echo(f"  # {key}: not set")
+            elif f"{table}.{key}" in preset_given:
+                click.echo(f"  {key} = {_toml_value(value)}  # {preset_given[f'{table}.{key}']}")
             else:
                 click.echo(f"  {key} = {_toml_value(value)}")
     point, where = derived_point(config)
@@ -86,6 +96,7 @@ def check(config_path, overrides, points):
     try:
         with interruptible():
             estimate = estimate_time(config, timed)
+            corners = corner_landing_warnings(config)
     except KeyboardInterrupt:
         say("interrupted")
         sys.exit(EXIT_INTERRUPTED)
@@ -94,7 +105,8 @@ def check(config_path, overrides, points):
     click.echo(f"[cost] output: at most {format_size(size)} ({grid.size} rows, before compression)")
     # A grid's worst corner is its axes'; a campaign's or an analysis's, its inputs'.
     bottoming = validity_warnings(config) if config.sampled is None else corner_warnings(config)
-    for warning in (*bottoming, *campaign_warnings(config)):
+    tolerances = tolerance_warnings(config, point)
+    for warning in (*bottoming, *corners, *tolerances, *campaign_warnings(config)):
         say(f"warning: {warning}")
     if config.sensitivity is not None:
         from importlib.util import find_spec

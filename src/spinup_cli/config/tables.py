@@ -52,6 +52,12 @@ class Aircraft(_Table):
         return None if value is None else presets.find(value)
 
 
+class Strut(_Table):
+    # m: the compression at which the strut bottoms; None where it is not known
+    # (the paper gives none). A preset takes its design stroke (docs/aircraft.md).
+    stroke: float | None = Field(None, gt=0)
+
+
 class Tire(_Table):
     radius: float = Field(0.622, gt=0)  # m, unloaded
     mass: float = Field(110.0, ge=0)  # kg
@@ -239,6 +245,7 @@ class Output(_Table):
 
 class Config(_Table):
     aircraft: Aircraft = Aircraft()
+    strut: Strut = Strut()
     tire: Tire = Tire()
     rim: Rim = Rim()
     wheel: Wheel = Wheel()
@@ -362,8 +369,12 @@ class Config(_Table):
     def resolved(self):
         """Every parameter with its defaults filled in, as plain data."""
         data = self.model_dump(mode="json")
-        if data["aircraft"]["preset"] is None:  # so a config without one keeps its hash
+        # Keys added since outputs were first written drop out while unset, so
+        # that a config that sets none of them keeps its hash (and --resume).
+        if data["aircraft"]["preset"] is None:
             del data["aircraft"]["preset"]
+        if data["strut"]["stroke"] is None:
+            del data["strut"]
         axes = {**self._parameters, **{name: self.axis(name) for name in AXES}}
         data["sweep"] = {
             axis: values.as_data() if isinstance(values, AxisRange) else list(values)

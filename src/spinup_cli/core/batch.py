@@ -14,24 +14,30 @@ import math
 import numpy as np
 
 from ._jit import inline, jit
-from .control import control, error_norms, out_of_steps, reaches_max_step, tally
-from .dopri import accept, begin
-from .events import peak_step, peak_values, record_peaks, record_spinup, spinup_crossed
-from .lanes import lane_storage, store_lane
+from .control import (
+    bristle_tolerance,
+    control,
+    error_norms,
+    out_of_steps,
+    reaches_max_step,
+    step_limit,
+    tally,
+)
+from .dopri import accept, begin, record_events, strut_stroke, write_results
+from .events import peak_step, peak_values, spinup_crossed, strut_turns
+from .lanes import lane_model, lane_storage, store_lane
 from .layout import (
     ACCEPT,
     FAIL,
     LAST_DRAG,
     LAST_FRICTION,
     LAST_LOAD,
+    LAST_SLIP,
+    LEAST_WHEEL_SPEED,
     OBS_LOAD,
     OBS_MU,
     OBS_SLIP,
-    PEAK_DRAG,
-    PEAK_DRAG_TIME,
-    PEAK_FRICTION,
-    PEAK_LOAD,
-    PEAK_LOAD_TIME,
+    PEAK_STROKE,
     REJECT,
     REJECTED,
     SPINUP_TIME,
@@ -39,7 +45,7 @@ from .layout import (
     STATUS,
     STEPS,
 )
-from .rhs import FRICTION_ENERGY, OMEGA, ONE_MASS, TWO_MASS, WEAR, state_rows, two_mass
+from .rhs import OMEGA, ONE_MASS, TWO_MASS, state_rows, two_mass
 from .stages import attempt_lanes
 from .tableau import SOLUTION
 from .types import METHOD_FIXED, STATUS_MAX_STEPS, SolverSettings
@@ -62,14 +68,18 @@ def take_plain_steps(
     lane_fixed,
     lane_max_step,
     lane_max_steps,
+    limit,
     stats,
     counts,
     rows,
+    P,
+    unsprung,
 ):
     """Take, in one vectorised pass, every lane's step that needs no decision.
 
     A plain step is accepted and is not the last, crosses no spin-up, may
-    hold no peak (:func:`~.events.peak_step`), leaves
+    hold no peak (:func:`~.events.peak_step`) nor the strut's largest
+    compression (:func:`~.events.strut_turns`), leaves
     the step size at max_step (fixed step: at h, within the tolerances) and
     leaves steps in the lane's budget: what
     :func:`~.control.control` and :func:`~.dopri.accept` would do, computed by
@@ -82,9 +92,14 @@ def take_plain_steps(
     others = 0
     for lane in range(lanes):
         fixed = lane_fixed[lane]
-        grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
-        crossing = spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane])
-        peaked = peak_step(obs, lane, stats)
+        limit[lane] = step_limit(lane_max_step[lane], obs[OBS_LOAD, lane], lane_model(P, lane))
+        grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], limit[lane])
+        crossing = spinup_crossed(
+            stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane]
+        )
+        peaked = peak_step(obs, lane, stats) | strut_turns(
+            strut_stroke(Y, lane, unsprung)[1], strut_stroke(Y_new, lane, unsprung)[1]
+        )
         spent = counts[STEPS, lane] + 1  # with this step
         budget = ~out_of_steps(spent, counts[REJECTED, lane], lane_max_steps[lane])
         plain[lane] = (
@@ -97,6 +112,13 @@ def take_plain_steps(
             & budget
         )
         others += (point[lane] >= 0) & (~plain[lane])
+    for lane in range(lanes):
+        # What dopri.accept folds in: the node's compression and wheel speed.
+        take = plain[lane]
+        stroke = max(stats[PEAK_STROKE, lane], strut_stroke(Y_new, lane, unsprung)[0])
+        least = min(stats[LEAST_WHEEL_SPEED, lane], Y_new[OMEGA, lane])
+        stats[PEAK_STROKE, lane] = stroke if take else stats[PEAK_STROKE, lane]
+        stats[LEAST_WHEEL_SPEED, lane] = least if take else stats[LEAST_WHEEL_SPEED, lane]
     for i in range(rows):
         for lane in range(lanes):
             take = plain[lane]
@@ -109,9 +131,10 @@ def take_plain_steps(
         stats[LAST_LOAD, lane] = load if take else stats[LAST_LOAD, lane]
         stats[LAST_FRICTION, lane] = friction if take else stats[LAST_FRICTION, lane]
         stats[LAST_DRAG, lane] = drag if take else stats[LAST_DRAG, lane]
+        stats[LAST_SLIP, lane] = obs[OBS_SLIP, lane] if take else stats[LAST_SLIP, lane]
         counts[STEPS, lane] += 1 if take else 0
         t[lane] = t[lane] + h[lane] if take else t[lane]
-        grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
+        grown = h[lane] if lane_fixed[lane] else limit[lane]
         h[lane] = grown if take else h[lane]
     return others
 
@@ -140,9 +163,8 @@ def land_points(
     uses row ``solver_of[k]``, so fixed-step and adaptive lanes, or lanes of
     different tolerances, can run side by side (a sweep passes one).
     speeds [m/s], sink_rates [m/s], omega0s [rad/s]: 1-D arrays of length n.
-    Writes ``real_out[k] = (wear, spinup_time, peak_load, peak_friction,
-    peak_drag, peak_drag_time, peak_load_time, friction_energy, final wheel
-    speed)`` and
+    Writes ``real_out[k]``, the landing's results in the order of
+    :data:`~.types.REAL_OUTPUTS` (:func:`~.dopri.write_results`), and
     ``int_out[k] = (steps, rejected_steps, status)``. abort: a one-element
     int64 array; another thread sets it non-zero to stop at the next step,
     the outputs then incomplete (the caller discards them).
@@ -164,10 +186,12 @@ def land_points(
     lane_speed = np.ones((2, lanes))  # v [m/s] and 1/v [s/m] (stages.evaluate_lanes)
     lane_atol = np.ones(lanes)
     lane_rtol = np.ones(lanes)
+    lane_bristle_atol = np.ones(lanes)
     lane_duration = np.zeros(lanes)
     lane_max_step = np.ones(lanes)
     lane_max_steps = np.ones(lanes, dtype=np.int64)
     lane_fixed = np.zeros(lanes, dtype=np.bool_)
+    limit = np.zeros(lanes)  # each lane's adaptive step bound this step (control.step_limit)
     err = np.zeros(lanes)
     check = np.zeros(lanes)
     t = np.zeros(lanes)
@@ -194,6 +218,7 @@ def land_points(
                     lane_speed[0, lane] = speeds[queued]
                     lane_speed[1, lane] = 1.0 / speeds[queued]
                     lane_atol[lane] = s.atol
+                    lane_bristle_atol[lane] = bristle_tolerance(s.atol, lane_model(P, lane).sigma0)
                     lane_rtol[lane] = s.rtol
                     lane_duration[lane] = s.duration
                     lane_max_step[lane] = s.max_step
@@ -226,7 +251,7 @@ def land_points(
             last[lane] = ends
             h[lane] = lane_duration[lane] - t[lane] if ends else h[lane]
         attempt_lanes(Y, Y_new, K, h, lane_speed, P, S, obs, unsprung)
-        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, err, check, unsprung)
+        error_norms(Y, Y_new, K, h, lane_atol, lane_rtol, lane_bristle_atol, err, check, unsprung)
         if not take_plain_steps(
             Y,
             Y_new,
@@ -243,9 +268,12 @@ def land_points(
             lane_fixed,
             lane_max_step,
             lane_max_steps,
+            limit,
             stats,
             counts,
             rows,
+            P,
+            unsprung,
         ):
             continue
         # The rest, lane by lane: rejections, failures, spin-up, last steps.
@@ -255,32 +283,28 @@ def land_points(
                 continue
             s = settings_at(solvers, solver_of[k])
             outcome, h_next, rejected, status = control(
-                err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s
+                err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s, limit[lane]
             )
             tally(counts, lane, rejected, status)
             finished = outcome == FAIL
             if not finished:
                 retried[lane] = outcome == REJECT
                 if outcome == ACCEPT:
-                    if spinup_crossed(stats[SPINUP_TIME, lane], obs[OBS_SLIP, lane]):
-                        record_spinup(
-                            Y, K, lane, t[lane], h[lane], lane_speed[0, lane], P, stats, unsprung
-                        )
-                    if peak_step(obs, lane, stats):
-                        record_peaks(
-                            Y,
-                            K,
-                            obs,
-                            lane,
-                            t[lane],
-                            h[lane],
-                            lane_speed[0, lane],
-                            P,
-                            stats,
-                            unsprung,
-                        )
+                    record_events(
+                        Y,
+                        Y_new,
+                        K,
+                        obs,
+                        lane,
+                        t[lane],
+                        h[lane],
+                        lane_speed[0, lane],
+                        P,
+                        stats,
+                        unsprung,
+                    )
                     t[lane] = s.duration if last[lane] else t[lane] + h[lane]
-                    accept(Y, Y_new, K, obs, lane, stats, counts)
+                    accept(Y, Y_new, K, obs, lane, stats, counts, unsprung)
                     finished = not t[lane] < s.duration
                 h[lane] = h_next
                 if not finished and out_of_steps(
@@ -289,15 +313,7 @@ def land_points(
                     counts[STATUS, lane] = STATUS_MAX_STEPS
                     finished = True
             if finished:
-                real_out[k, 0] = Y[WEAR, lane]
-                real_out[k, 1] = stats[SPINUP_TIME, lane]
-                real_out[k, 2] = stats[PEAK_LOAD, lane]
-                real_out[k, 3] = stats[PEAK_FRICTION, lane]
-                real_out[k, 4] = stats[PEAK_DRAG, lane]
-                real_out[k, 5] = stats[PEAK_DRAG_TIME, lane]
-                real_out[k, 6] = stats[PEAK_LOAD_TIME, lane]
-                real_out[k, 7] = Y[FRICTION_ENERGY, lane]
-                real_out[k, 8] = Y[OMEGA, lane]
+                write_results(real_out, k, Y, stats, lane)
                 int_out[k, 0] = counts[STEPS, lane]
                 int_out[k, 1] = counts[REJECTED, lane]
                 int_out[k, 2] = counts[STATUS, lane]

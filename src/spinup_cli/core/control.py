@@ -1,8 +1,15 @@
 """Step control: the error norm of a step, and whether to accept it and the next step's size.
 
 As scipy's RK45 and Hairer's dopri5: an RMS error norm scaled by
-``atol + rtol max(|y_n|, |y_n+1|)``, and the step factor
-``0.9 err^(-1/5)`` bounded to [0.2, 10].
+``atol_i + rtol max(|y_n|, |y_n+1|)``, and the step factor
+``0.9 err^(-1/5)`` bounded to [0.2, 10]. The absolute tolerance of each
+row is [solver] atol in units of the row's natural size (docs/model.md,
+"Tolerances"): the bristle deflection's is atol / σ0, since z̃ is of order
+μ / σ0 (eq. 14); every other row's is atol in its SI unit. An adaptive
+step is also held to a tenth of the period of the bristles' stick
+oscillation against the wheel (:func:`stick_step`), the model's fastest
+motion, which the embedded estimate does not see where the slip velocity's
+sign change bends the right-hand side.
 """
 
 import math
@@ -12,6 +19,7 @@ import numpy as np
 from ._jit import inline
 from .layout import ACCEPT, FAIL, REJECT, REJECTED, STATUS
 from .rhs import (
+    BRISTLE,
     FRICTION_ENERGY,
     state_rows,
 )
@@ -52,13 +60,28 @@ def row_error(K, i, lane):
 
 
 @inline
-def row_scale(Y, Y_new, i, lane, atol, rtol):
-    """Row ``i``'s error scale ``atol + rtol max(|y_n|, |y_n+1|)`` [row's unit]."""
-    return atol[lane] + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
+def row_atol(i, atol, bristle_atol):
+    """Row ``i``'s absolute tolerance [row's unit]: the bristle row's, or every other's."""
+    return bristle_atol if i == BRISTLE else atol
 
 
 @inline
-def error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung):
+def bristle_tolerance(atol, sigma0):
+    """The bristle row's absolute tolerance ``atol / σ0`` [m] (σ0 [1/m]): z̃'s
+    natural size is μ / σ0, so that atol weighs it as it weighs a row of
+    order one; σ0 = 1 (the paper's) leaves atol as it is, to the bit."""
+    return atol / sigma0
+
+
+@inline
+def row_scale(Y, Y_new, i, lane, atol, rtol, bristle_atol):
+    """Row ``i``'s error scale ``atol_i + rtol max(|y_n|, |y_n+1|)`` [row's unit]."""
+    a = row_atol(i, atol[lane], bristle_atol[lane])
+    return a + rtol[lane] * max(abs(Y[i, lane]), abs(Y_new[i, lane]))
+
+
+@inline
+def error_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check, unsprung):
     """Every lane's RMS error estimate into ``err``, and ``check`` for finiteness.
 
     ``check[lane]`` sums the new state and its derivative: it is finite only if
@@ -87,30 +110,56 @@ def error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung):
         for i in range(rows):
             if i != FRICTION_ENERGY:
                 difference = row_error(K, i, lane)
-                scale = row_scale(Y, Y_new, i, lane, atol, rtol)
+                scale = row_scale(Y, Y_new, i, lane, atol, rtol, bristle_atol)
                 square = scale * scale
                 # num/den + e^2/s^2 = (num s^2 + e^2 den) / (den s^2)
                 num = num * square + difference * difference * den
                 den *= square
         # A NaN fails these comparisons, too.
-        exact = (atol[lane] >= FRACTION_ATOL_MIN) & (num < math.inf) & (den < math.inf)
+        least = min(atol[lane], bristle_atol[lane])
+        exact = (least >= FRACTION_ATOL_MIN) & (num < math.inf) & (den < math.inf)
         err[lane] = h[lane] * math.sqrt(num / (den * (rows - 1))) if exact else -math.inf
         far += 0 if exact else 1
     if far:
         for lane in range(Y.shape[1]):
             if err[lane] == -math.inf:
-                err[lane] = divided_error_norm(Y, Y_new, K, h, atol, rtol, lane, rows)
+                err[lane] = divided_error_norm(Y, Y_new, K, h, atol, rtol, bristle_atol, lane, rows)
 
 
 @inline
-def divided_error_norm(Y, Y_new, K, h, atol, rtol, lane, rows):
+def divided_error_norm(Y, Y_new, K, h, atol, rtol, bristle_atol, lane, rows):
     """:func:`error_norms`' estimate of one lane, a division per row: for any scales."""
     sum_sq = 0.0
     for i in range(rows):
         if i != FRICTION_ENERGY:
-            e = h[lane] * row_error(K, i, lane) / row_scale(Y, Y_new, i, lane, atol, rtol)
+            scale = row_scale(Y, Y_new, i, lane, atol, rtol, bristle_atol)
+            e = h[lane] * row_error(K, i, lane) / scale
             sum_sq += e * e
     return math.sqrt(sum_sq / (rows - 1))
+
+
+# Steps per period of the bristles' stick oscillation (stick_step): at ten,
+# the dense output across the stick's kink keeps the peaks to 1e-3 of the
+# closed form of docs/model.md's Appendix D case.
+STICK_STEPS = 10.0
+
+
+@inline
+def stick_step(load, p):
+    """The longest adaptive step [s] under the load ``load`` [N per tire]: a
+    tenth of the period ``2π / ω_b`` of the bristles' stick oscillation
+    against the wheel, ``ω_b = R sqrt(σ0 F_R / I)`` (eqs. 14-15 and 21
+    linearised at v_r = 0; docs/model.md, "Tolerances"). Infinite for an
+    unloaded tire. p: the lane's model (numbers). At the paper's σ0 = 1 it is
+    several times max_step, which then bounds the step alone, to the bit."""
+    rate = p.tire_radius * math.sqrt(p.sigma0 * load * p.per_inertia)
+    return (2.0 * math.pi / STICK_STEPS) / rate
+
+
+@inline
+def step_limit(max_step, load, p):
+    """The adaptive step's bound [s]: [solver] max_step, or :func:`stick_step` below it."""
+    return min(max_step, stick_step(load, p))
 
 
 @inline
@@ -127,11 +176,12 @@ def reaches_max_step(err, h, max_step):
 
 
 @inline
-def control(err, finite, h, retried, s):
+def control(err, finite, h, retried, s, max_step):
     """Judge a lane's attempted step: ``(outcome, next step [s], rejected, status)``.
 
     err: the lane's error estimate from :func:`error_norms`; finite: whether
-    its new state and derivative are finite. ``rejected`` is 1 when the step
+    its new state and derivative are finite; max_step: the adaptive step's
+    bound [s] (:func:`step_limit`). ``rejected`` is 1 when the step
     counts as rejected, ``status`` a failure code or STATUS_OK; :func:`tally`
     books both. Scalars only, so that numba adds no reference counting here.
     """
@@ -146,12 +196,12 @@ def control(err, finite, h, retried, s):
     if not finite:
         err = np.inf
     if err <= 1.0:
-        if not retried and reaches_max_step(err, h, s.max_step):
-            return ACCEPT, s.max_step, 0, STATUS_OK
+        if not retried and reaches_max_step(err, h, max_step):
+            return ACCEPT, max_step, 0, STATUS_OK
         factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
         if retried:
             factor = min(1.0, factor)  # no growth straight after a rejection
-        return ACCEPT, min(h * factor, s.max_step), 0, STATUS_OK
+        return ACCEPT, min(h * factor, max_step), 0, STATUS_OK
     if h <= s.min_step:
         return FAIL, h, 1, STATUS_MIN_STEP if finite else STATUS_NONFINITE
     shrink = max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT) if finite else MIN_FACTOR

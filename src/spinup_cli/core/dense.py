@@ -70,3 +70,12 @@ def dense_contact(Y, K, lane, h, theta, speed, p, unsprung):
         p,
         unsprung,
     )
+
+
+@inline
+def dense_strut(Y, K, lane, h, theta, unsprung):
+    """The strut's compression [m] at ``t + θh`` on the dense output: z, less the
+    unsprung mass's z_u on the two-mass gear (core.rhs)."""
+    w = dense_weights(theta)
+    z = dense_row(Y, K, lane, h, w, 0)
+    return z - dense_row(Y, K, lane, h, w, UNSPRUNG) if unsprung is not None else z

@@ -24,32 +24,50 @@ import math
 import numpy as np
 
 from ._jit import inline, jit
-from .control import control, error_norms, out_of_steps, tally
+from .control import bristle_tolerance, control, error_norms, out_of_steps, step_limit, tally
 from .dense import contact_at
-from .events import SPINUP_SLIP, last_node, peak_step, record_peaks, record_spinup, spinup_crossed
+from .events import (
+    SPINUP_SLIP,
+    last_node,
+    peak_step,
+    record_peaks,
+    record_spinup,
+    record_stroke,
+    spinup_crossed,
+    strut_turns,
+)
+from .lanes import lane_model
 from .layout import (
     ACCEPT,
     FAIL,
     LAST_LOAD,
+    LAST_SLIP,
+    LEAST_WHEEL_SPEED,
+    OBS_LOAD,
     OBS_SLIP,
+    PEAK_DRAG,
     PEAK_DRAG_TIME,
+    PEAK_FRICTION,
     PEAK_LOAD,
     PEAK_LOAD_TIME,
+    PEAK_STROKE,
     PEAKED,
     REJECT,
     REJECTED,
-    REPORTED,
     SPINUP_TIME,
     STATS,
     STATUS,
     STEPS,
 )
 from .rhs import (
+    FRICTION_ENERGY,
+    OMEGA,
     ONE_MASS,
     TWO_MASS,
     UNSPRUNG,
     UNSPRUNG_RATE,
     WEAR,
+    ZDOT,
     friction_power,
     state_rows,
     two_mass,
@@ -60,6 +78,7 @@ from .types import (
     HISTORY_COLUMNS,
     LOAD_RAMP,
     METHOD_FIXED,
+    REAL_OUTPUTS,
     STATUS_MAX_STEPS,
     STATUS_OK,
 )
@@ -84,6 +103,8 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, un
         stats[PEAK_LOAD + which, lane] = stats[LAST_LOAD + which, lane]
     stats[PEAK_DRAG_TIME, lane] = 0.0
     stats[PEAK_LOAD_TIME, lane] = 0.0
+    stats[PEAK_STROKE, lane] = 0.0  # fully extended at touchdown
+    stats[LEAST_WHEEL_SPEED, lane] = omega0
     stats[SPINUP_TIME, lane] = 0.0 if abs(obs[OBS_SLIP, lane]) <= SPINUP_SLIP else np.nan
     counts[STEPS, lane] = 0
     counts[REJECTED, lane] = 0
@@ -91,23 +112,64 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, un
     if s.method == METHOD_FIXED:
         return s.step
     h = initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung)
-    return min(max(h, s.min_step), s.max_step)
+    return min(max(h, s.min_step), step_limit(s.max_step, obs[OBS_LOAD, lane], lane_model(p, lane)))
 
 
 @inline
-def accept(Y, Y_new, K, obs, lane, stats, counts):
+def strut_stroke(Y, lane, unsprung):
+    """``(compression [m], its rate [m/s])`` of the lane's strut at its state ``Y``:
+    z and ż, less the unsprung mass's z_u and ż_u on the two-mass gear."""
+    if unsprung is not None:
+        return Y[0, lane] - Y[UNSPRUNG, lane], Y[ZDOT, lane] - Y[UNSPRUNG_RATE, lane]
+    return Y[0, lane], Y[ZDOT, lane]
+
+
+@inline
+def accept(Y, Y_new, K, obs, lane, stats, counts, unsprung):
     """Take the lane's step: ``Y = Y_new``, and its end the lane's last node.
 
-    Straight-line on purpose, and the spin-up search kept out of it: numba
-    counts references to every array an inlined helper takes, and only
-    simple control flow lets it drop those atomic counts again. With the
-    bisection loop inside, they cost more than the whole step.
+    The node's strut compression and wheel speed are folded into their
+    extremes. Straight-line on purpose, and the spin-up search kept out of
+    it: numba counts references to every array an inlined helper takes, and
+    only simple control flow lets it drop those atomic counts again. With
+    the bisection loop inside, they cost more than the whole step.
     """
     counts[STEPS, lane] += 1
     last_node(obs, lane, stats)
+    stroke = strut_stroke(Y_new, lane, unsprung)[0]
+    stats[PEAK_STROKE, lane] = max(stats[PEAK_STROKE, lane], stroke)
+    stats[LEAST_WHEEL_SPEED, lane] = min(stats[LEAST_WHEEL_SPEED, lane], Y_new[OMEGA, lane])
     for i in range(Y.shape[0]):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
+
+
+@inline
+def record_events(Y, Y_new, K, obs, lane, t, h, speed, p, stats, unsprung):
+    """Locate what the lane's accepted step holds, before :func:`accept`: the
+    spin-up, the peaks and the strut's largest compression (core.events)."""
+    if spinup_crossed(stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane]):
+        record_spinup(Y, K, lane, t, h, speed, p, stats, unsprung)
+    if peak_step(obs, lane, stats):
+        record_peaks(Y, K, obs, lane, t, h, speed, p, stats, unsprung)
+    if strut_turns(strut_stroke(Y, lane, unsprung)[1], strut_stroke(Y_new, lane, unsprung)[1]):
+        record_stroke(Y, K, lane, h, speed, p, stats, unsprung)
+
+
+@inline
+def write_results(real_out, k, Y, stats, lane):
+    """Row ``k`` of ``real_out``: the lane's results in :data:`~.types.REAL_OUTPUTS`' order."""
+    real_out[k, 0] = Y[WEAR, lane]
+    real_out[k, 1] = stats[SPINUP_TIME, lane]
+    real_out[k, 2] = stats[PEAK_LOAD, lane]
+    real_out[k, 3] = stats[PEAK_FRICTION, lane]
+    real_out[k, 4] = stats[PEAK_DRAG, lane]
+    real_out[k, 5] = stats[PEAK_DRAG_TIME, lane]
+    real_out[k, 6] = stats[PEAK_LOAD_TIME, lane]
+    real_out[k, 7] = stats[PEAK_STROKE, lane]
+    real_out[k, 8] = stats[LEAST_WHEEL_SPEED, lane]
+    real_out[k, 9] = Y[FRICTION_ENERGY, lane]
+    real_out[k, 10] = Y[OMEGA, lane]
 
 
 @inline
@@ -152,10 +214,9 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     another thread sets non-zero to stop the integration at the next step
     (the results are then incomplete, and the caller discards them).
 
-    Returns ``(stats, counts, history, state)``: stats = (peak_load [N],
-    peak_friction [-], peak_drag [N], spinup_time [s], peak_drag_time [s],
-    peak_load_time [s]),
-    counts = (steps, rejected_steps, status), history with the columns of
+    Returns ``(results, counts, history, state)``: results in the order of
+    :data:`~.types.REAL_OUTPUTS` (:func:`write_results`), counts = (steps,
+    rejected_steps, status), history with the columns of
     :data:`~.types.HISTORY_COLUMNS` (no rows unless record), state the final
     ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
     the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
@@ -172,6 +233,7 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     speeds[1, 0] = 1.0 / speed
     atol = np.full(1, s.atol)
     rtol = np.full(1, s.rtol)
+    bristle_atol = np.full(1, bristle_tolerance(s.atol, p.sigma0))
     err = np.empty(1)
     check = np.empty(1)
     stats = np.empty((STATS, 1))
@@ -193,21 +255,19 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
         if last:
             h[0] = s.duration - t
         attempt_lanes(Y, Y_new, K, h, speeds, p, S, obs, unsprung)
-        error_norms(Y, Y_new, K, h, atol, rtol, err, check, unsprung)
+        error_norms(Y, Y_new, K, h, atol, rtol, bristle_atol, err, check, unsprung)
+        limit = step_limit(s.max_step, obs[OBS_LOAD, 0], p)
         outcome, h_next, rejected, status = control(
-            err[0], math.isfinite(check[0]), h[0], retried, s
+            err[0], math.isfinite(check[0]), h[0], retried, s, limit
         )
         tally(counts, 0, rejected, status)
         if outcome == FAIL:
             break
         retried = outcome == REJECT
         if outcome == ACCEPT:
-            if spinup_crossed(stats[SPINUP_TIME, 0], obs[OBS_SLIP, 0]):
-                record_spinup(Y, K, 0, t, h[0], speed, p, stats, unsprung)
-            if peak_step(obs, 0, stats):
-                record_peaks(Y, K, obs, 0, t, h[0], speed, p, stats, unsprung)
+            record_events(Y, Y_new, K, obs, 0, t, h[0], speed, p, stats, unsprung)
             t = s.duration if last else t + h[0]
-            accept(Y, Y_new, K, obs, 0, stats, counts)
+            accept(Y, Y_new, K, obs, 0, stats, counts, unsprung)
             if record:
                 history = record_row(history, rows, t, Y, speed, p, unsprung)
                 rows += 1
@@ -215,7 +275,9 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
         if t < s.duration and out_of_steps(counts[STEPS, 0], counts[REJECTED, 0], s.max_steps):
             counts[STATUS, 0] = STATUS_MAX_STEPS
             break
-    return stats[:REPORTED, 0].copy(), counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
+    real = np.empty((1, len(REAL_OUTPUTS)))
+    write_results(real, 0, Y, stats, 0)
+    return real[0], counts[:, 0].copy(), history[:rows], Y[:, 0].copy()
 
 
 # One compiled kernel per kind of model: each passes its kind to land as a

@@ -1,8 +1,11 @@
 """Events located on the dense output: the spin-up time and the peaks (docs/model.md, "Peaks").
 
-The spin-up time is found by bisection where |lambda| first falls to
-:data:`SPINUP_SLIP`; a peak of the load, the friction or the drag by golden
-section inside the step that climbs past it.
+The spin-up time is found by bisection where the slip ratio first enters
+the band |λ| <= :data:`SPINUP_SLIP`, from whichever edge the step starts
+beyond: a step may cross the band whole (λ from above +0.01 to below
+-0.01), which its ends alone would not show. A peak of the load, the
+friction, the drag or the strut's compression is found by golden section
+inside the step that climbs past it.
 """
 
 import math
@@ -10,19 +13,22 @@ import math
 import numpy as np
 
 from ._jit import inline, jit
-from .dense import dense_contact
+from .dense import dense_contact, dense_strut
 from .lanes import lane_model
 from .layout import (
     LAST_DRAG,
     LAST_FRICTION,
     LAST_LOAD,
+    LAST_SLIP,
     OBS_LOAD,
     OBS_MU,
+    OBS_SLIP,
     PEAK_DRAG,
     PEAK_DRAG_TIME,
     PEAK_FRICTION,
     PEAK_LOAD,
     PEAK_LOAD_TIME,
+    PEAK_STROKE,
     PEAKED,
     SPINUP_TIME,
 )
@@ -38,6 +44,11 @@ PEAK_ITERATIONS = 48
 
 
 GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
+
+
+# The quantity of dense_peak_value after the three of peak_values: the strut's
+# compression [m].
+STROKE = PEAKED
 
 
 # Whether a quantity still climbs at a step's end (or already falls at its
@@ -81,13 +92,16 @@ def peak_step(obs, lane, stats):
 
 @jit
 def dense_peak_value(Y, K, lane, h, theta, speed, p, which, unsprung):
-    """Peak quantity ``which`` (0 load, 1 friction, 2 drag) at ``t + θh`` on the dense output.
+    """Peak quantity ``which`` (0 load, 1 friction, 2 drag, :data:`STROKE` the
+    strut's compression) at ``t + θh`` on the dense output.
 
     Compiled once and called, not inlined at its calls (record_peaks,
     locate_peak, locate_reach): numba's inlining costs compile time that
     grows with the square of the code inlined, and the calls are rare: peaks
     are read only on steps that may hold one.
     """
+    if which == STROKE:
+        return dense_strut(Y, K, lane, h, theta, unsprung)
     patch = dense_contact(Y, K, lane, h, theta, speed, lane_model(p, lane), unsprung)
     return peak_values(patch[1], patch[6])[which]
 
@@ -176,6 +190,25 @@ def record_peaks(Y, K, obs, lane, t, h, speed, p, stats, unsprung):
                 stats[PEAK_LOAD_TIME, lane] = t + theta * h
 
 
+@jit
+def record_stroke(Y, K, lane, h, speed, p, stats, unsprung):
+    """Fold the strut's largest compression inside the lane's step into its peak.
+
+    Called for a step whose compression rate turns from closing to opening
+    (:func:`strut_turns`), the one step that holds the maximum inside; the
+    nodes' values are folded in as the steps are taken (dopri.accept).
+    """
+    found = locate_peak(Y, K, lane, h, speed, p, STROKE, unsprung)[1]
+    stats[PEAK_STROKE, lane] = max(stats[PEAK_STROKE, lane], found)
+
+
+@inline
+def strut_turns(rate_before, rate_after):
+    """Whether a step turns the strut from compressing to extending (rates [m/s],
+    scalars): its largest compression then lies inside it."""
+    return (rate_before > 0.0) & (rate_after <= 0.0)
+
+
 @inline
 def last_node(obs, lane, stats):
     """Keep the quantities at the lane's newest node, which the next step starts from."""
@@ -183,16 +216,24 @@ def last_node(obs, lane, stats):
     stats[LAST_LOAD, lane] = load
     stats[LAST_FRICTION, lane] = friction
     stats[LAST_DRAG, lane] = drag
+    stats[LAST_SLIP, lane] = obs[OBS_SLIP, lane]
 
 
 @inline
-def locate_spinup(Y, K, lane, h, speed, p, unsprung):
-    """θ in (0, 1] where |λ| first falls to SPINUP_SLIP within the step (bisection)."""
+def locate_spinup(Y, K, lane, h, speed, p, before, unsprung):
+    """θ in (0, 1] where λ first enters the band |λ| <= SPINUP_SLIP within the step.
+
+    before: λ at the step's start, outside the band. The step enters it
+    through the edge on that side, +SPINUP_SLIP from above or -SPINUP_SLIP
+    from below, whether it ends inside the band or beyond its other edge;
+    bisection on ``sign(before) λ(θ) <= SPINUP_SLIP``, true at θ = 1 in both.
+    """
+    side = 1.0 if before > 0.0 else -1.0
     lo, hi = 0.0, 1.0
     q = lane_model(p, lane)
     for _ in range(LOCATE_ITERATIONS):
         mid = 0.5 * (lo + hi)
-        if abs(dense_contact(Y, K, lane, h, mid, speed, q, unsprung)[4]) <= SPINUP_SLIP:
+        if side * dense_contact(Y, K, lane, h, mid, speed, q, unsprung)[4] <= SPINUP_SLIP:
             hi = mid
         else:
             lo = mid
@@ -200,16 +241,21 @@ def locate_spinup(Y, K, lane, h, speed, p, unsprung):
 
 
 @inline
-def spinup_crossed(spinup_time, slip):
-    """Whether a step ending at slip ratio ``slip`` [-] is the first to reach |λ| <= SPINUP_SLIP.
+def spinup_crossed(spinup_time, before, after):
+    """Whether a step from slip ratio ``before`` to ``after`` [-] is the first to
+    enter the band |λ| <= SPINUP_SLIP: it ends inside, or crosses it whole.
 
     spinup_time [s]: the lane's spin-up time so far, NaN before spin-up.
     Scalars only: with arrays, numba would count references in every lane.
     """
-    return np.isnan(spinup_time) & (abs(slip) <= SPINUP_SLIP)
+    through = ((before > SPINUP_SLIP) & (after < -SPINUP_SLIP)) | (
+        (before < -SPINUP_SLIP) & (after > SPINUP_SLIP)
+    )
+    return np.isnan(spinup_time) & ((abs(after) <= SPINUP_SLIP) | through)
 
 
 @jit
 def record_spinup(Y, K, lane, t, h, speed, p, stats, unsprung):
     """Locate the spin-up inside the lane's step, before :func:`accept` moves on."""
-    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, unsprung)
+    before = stats[LAST_SLIP, lane]
+    stats[SPINUP_TIME, lane] = t + h * locate_spinup(Y, K, lane, h, speed, p, before, unsprung)

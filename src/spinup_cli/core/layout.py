@@ -16,12 +16,18 @@ ACCEPT, REJECT, FAIL = 0, 1, 2
 # lanes vectorise.
 # The three peaks (F_R [N], |μ| [-], |F_x| [N]) are rows PEAK_LOAD + j, their
 # values at the lane's last node rows LAST_LOAD + j, j = 0, 1, 2 (PEAKED).
+# PEAK_STROKE is the strut's largest compression [m], LEAST_WHEEL_SPEED the
+# wheel's least speed at the accepted steps [rad/s] (what the checks of a
+# landing's validity read, solve.points); LAST_SLIP the slip ratio at the
+# last node, from which a step that crosses the spin-up band whole is told.
 PEAK_LOAD, PEAK_FRICTION, PEAK_DRAG = 0, 1, 2
 SPINUP_TIME, PEAK_DRAG_TIME, PEAK_LOAD_TIME = 3, 4, 5
-REPORTED = 6  # rows 0-5 are results; the rest is bookkeeping
-LAST_LOAD, LAST_FRICTION, LAST_DRAG = 6, 7, 8
+PEAK_STROKE, LEAST_WHEEL_SPEED = 6, 7
+REPORTED = 8  # rows 0-7 are results; the rest is bookkeeping
+LAST_LOAD, LAST_FRICTION, LAST_DRAG = 8, 9, 10
+LAST_SLIP = 11
 PEAKED = 3
-STATS = 9
+STATS = 12
 
 STEPS, REJECTED, STATUS = 0, 1, 2
 

@@ -7,6 +7,7 @@ over lanes that the compiler vectorises.
 import math
 
 from ._jit import inline
+from .control import bristle_tolerance, row_atol
 from .lanes import lane_model
 from .layout import OBS_LOAD, OBS_MU, OBS_SLIP
 from .rhs import (
@@ -119,11 +120,12 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung):
     the error estimate weighs (:func:`error_norms`).
     """
     rows = state_rows(unsprung)
+    bristle_atol = bristle_tolerance(s.atol, lane_model(p, lane).sigma0)
     d0 = 0.0
     d1 = 0.0
     for i in range(rows):
         if i != FRICTION_ENERGY:
-            scale = s.atol + abs(Y[i, lane]) * s.rtol
+            scale = row_atol(i, s.atol, bristle_atol) + abs(Y[i, lane]) * s.rtol
             d0 += (Y[i, lane] / scale) ** 2
             d1 += (K[0, i, lane] / scale) ** 2
     d0 = math.sqrt(d0 / (rows - 1))
@@ -136,7 +138,7 @@ def initial_step(Y, K, lane, speeds, p, s, S, obs, unsprung):
     d2 = 0.0
     for i in range(rows):
         if i != FRICTION_ENERGY:
-            scale = s.atol + abs(Y[i, lane]) * s.rtol
+            scale = row_atol(i, s.atol, bristle_atol) + abs(Y[i, lane]) * s.rtol
             d2 += ((K[1, i, lane] - K[0, i, lane]) / scale) ** 2
     d2 = math.sqrt(d2 / (rows - 1)) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:

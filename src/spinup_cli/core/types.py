@@ -25,6 +25,11 @@ STATUS_MIN_STEP = 1
 STATUS_NONFINITE = 2
 STATUS_MAX_STEPS = 3
 STATUS_FIXED_STEP_ERROR = 4
+# A landing the kernel integrated but the model cannot stand for (judged from
+# its results by solve.points, docs/output.md "Status"): never ok.
+STATUS_THROUGH_TIRE = 5
+STATUS_BELOW_RIM = 6
+STATUS_WHEEL_BACKWARDS = 7
 STATUS_MESSAGES = {
     STATUS_OK: "ok",
     STATUS_MIN_STEP: "step size fell below min_step with the error still above tolerance",
@@ -33,7 +38,31 @@ STATUS_MESSAGES = {
     "raise [solver] max_steps or loosen the tolerances",
     STATUS_FIXED_STEP_ERROR: "a fixed step's error estimate exceeded the tolerances: "
     'make [solver] step smaller or use method = "adaptive"',
+    STATUS_THROUGH_TIRE: "the tire's deflection exceeded its free radius (tire.radius): "
+    "the wheel would pass through the runway; lower the load per tire (aircraft.mass, "
+    "sink_rate, more main_gear_wheels) or stiffen the tire",
+    STATUS_BELOW_RIM: "the rolling radius fell below the rim radius: the tire cannot carry "
+    "this load; lower the load per tire (aircraft.mass, sink_rate, more main_gear_wheels) "
+    "or stiffen the tire",
+    STATUS_WHEEL_BACKWARDS: "the wheel turned backwards (its speed fell below 0): check "
+    "the initial slip ratio and the load per tire",
 }
+
+#: What a kernel reports of each landing, in the order it writes them
+#: (dopri.write_results): the row of the batched kernel's real outputs.
+REAL_OUTPUTS = (
+    "wear",  # N s
+    "spinup_time",  # s
+    "peak_load",  # N
+    "peak_friction",  # -
+    "peak_drag",  # N
+    "peak_drag_time",  # s
+    "peak_load_time",  # s
+    "peak_strut_compression",  # m
+    "least_wheel_speed",  # rad/s
+    "friction_energy",  # J
+    "final_wheel_speed",  # rad/s
+)
 
 # Columns of a recorded time history, in the order the kernel writes them.
 HISTORY_COLUMNS = (

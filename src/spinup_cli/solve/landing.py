@@ -93,24 +93,17 @@ def run_landing(
     # Compiled (or loaded) here, where Ctrl-C reaches the compiler.
     load_landing_kernel(problem.model)
     integrate_landing = landing_kernel(problem.model)
-    stats, counts, rows, state = call_interruptibly(
+    real, counts, rows, _ = call_interruptibly(
         integrate_landing, abort, *arguments, history, abort.array
     )
     abort.raise_if_set()
-    peak_load, peak_mu, peak_drag, spin, drag_time, load_time = stats
     landing = {name: np.array([getattr(point, name)]) for name in AXES}
     columns = output_columns_of(
         dataclasses.replace(problem, parameters=()),
         landing,
         problem.values,
         np.array([omega0]),
-        # As the batched kernel writes them (REAL_OUTPUTS): V_N, E_f and ω(T) from the state.
-        np.array(
-            [
-                [state[4], spin, peak_load, peak_mu, peak_drag, drag_time, load_time]
-                + [state[5], state[2]]
-            ]
-        ),
+        real.reshape(1, -1).copy(),
         counts.reshape(1, 3).copy(),
     )
     summary = {

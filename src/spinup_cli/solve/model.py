@@ -89,6 +89,22 @@ def bottoming_load(values):
     return values["tire.vertical_stiffness"] * (values["tire.radius"] - values["rim.radius"])
 
 
+def tire_deflection(load, values):
+    """The tire's deflection ``δ = F_R / k_t`` [m] under ``load`` [N per tire]
+    (eqs. 3-8; the two-mass gear's F_R = k_t z_u alike)."""
+    return load / values["tire.vertical_stiffness"]
+
+
+def least_rolling_radius(peak_load, values):
+    """The least rolling radius r_e [m] of landings whose largest load per tire
+    is ``peak_load`` [N]: eq. 8's ``R - δ/3`` at it under ``rolling_radius =
+    "dynamic"``, the static rolling radius under ``"static"``."""
+    compliance = tire.rolling_compliance(values["tire.vertical_stiffness"])
+    dynamic = tire.rolling_radius(peak_load, values["tire.radius"], compliance)
+    fixed = np.asarray(values["model.rolling_radius"]) == "static"
+    return np.where(fixed, static_values(values)[1], dynamic)
+
+
 # Which end of a parameter axis loads the tire hardest against its section.
 WORST_END = {
     "aircraft.mass": max,

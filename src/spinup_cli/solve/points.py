@@ -13,18 +13,29 @@ import numpy as np
 
 from ..axes import AXES, PRESET_AXIS, SWITCH_AXES, axis_array, parameter_values
 from ..cancel import AbortFlag
-from ..columns import COLUMN_UNITS, REAL_OUTPUTS
+from ..columns import COLUMN_UNITS
 from ..core.types import (
     DEFAULT_WIDTH,
+    REAL_OUTPUTS,
+    STATUS_BELOW_RIM,
     STATUS_MESSAGES,
     STATUS_OK,
+    STATUS_THROUGH_TIRE,
+    STATUS_WHEEL_BACKWARDS,
     solver_table,
 )
 from ..physics.certification import APPENDIX_D_CAP, appendix_d_spin_up_drag
 from ..physics.energy import energy_wear_volume, rubber_mass, wheel_energy
 from ..physics.tire import initial_wheel_speed
 from ..physics.wear import wear_volume
-from .model import bottoming_load, model_from_values, solver_settings, static_values
+from .model import (
+    bottoming_load,
+    least_rolling_radius,
+    model_from_values,
+    solver_settings,
+    static_values,
+    tire_deflection,
+)
 
 
 @dataclass(frozen=True)
@@ -195,11 +206,46 @@ def solve_points(problem, points, width=None, abort=None):
     return output_columns_of(problem, points, values, omega0, real, ints)
 
 
+def judge_validity(values, real, ints):
+    """Fail, in ``ints``' status column, each integrated landing the model
+    cannot stand for (docs/output.md, "Status"): its tire deflected past its
+    free radius, its rolling radius below the rim, or its wheel turned
+    backwards. A deflection past the section alone (the tire on its rim) is
+    ``tire_bottomed``, not a failure: the paper's eq. 2 does it at every
+    Table 3 point.
+
+    The largest deflection is the peak load's (eqs. 3-8, the two-mass gear's
+    F_R = k_t z_u alike) and the least rolling radius with it (eq. 8); the
+    wheel's least speed is the kernel's, at its accepted steps.
+    """
+    out = dict(zip(REAL_OUTPUTS, real.T, strict=True))
+    ok = ints[:, 2] == STATUS_OK
+    with np.errstate(invalid="ignore"):
+        checks = (
+            (
+                tire_deflection(out["peak_load"], values) > values["tire.radius"],
+                STATUS_THROUGH_TIRE,
+            ),
+            (
+                least_rolling_radius(out["peak_load"], values) < values["rim.radius"],
+                STATUS_BELOW_RIM,
+            ),
+            (out["least_wheel_speed"] < 0.0, STATUS_WHEEL_BACKWARDS),
+        )
+    for failed, status in checks:
+        failing = ok & failed
+        ints[failing, 2] = status
+        ok &= ~failing
+
+
 def output_columns_of(problem, points, values, omega0, real, ints):
+    judge_validity(values, real, ints)
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
     real[ints[:, 2] != STATUS_OK] = np.nan
     out = dict(zip(REAL_OUTPUTS, real.T.copy(), strict=True))
+    ramp = np.asarray(values["model.vertical_load"]) == "ramp"  # which integrates no strut
+    out["peak_strut_compression"] = np.where(ramp, np.nan, out["peak_strut_compression"])
     speed = points["touchdown_speed"]
     _, radius, inertia = static_values(values)
     columns = {name: points[name] for name in ("landing", *problem.parameters) if name in points}
@@ -208,9 +254,8 @@ def output_columns_of(problem, points, values, omega0, real, ints):
         touchdown_speed=speed,
         sink_rate=points["sink_rate"],
         initial_wheel_speed=omega0,
-        **{name: out[name] for name in REAL_OUTPUTS[:7]},
+        **{name: out[name] for name in REAL_OUTPUTS if name in COLUMN_UNITS},
         **certification_columns(out, values, radius, inertia, points["slip_ratio"], speed),
-        friction_energy=out["friction_energy"],
         wheel_energy=wheel_energy(inertia, out["final_wheel_speed"], omega0),
         steps=ints[:, 0].copy(),
         rejected_steps=ints[:, 1].copy(),
@@ -218,6 +263,7 @@ def output_columns_of(problem, points, values, omega0, real, ints):
         # Deflection F_R / k_t (eqs. 3-8) past the section R - rim radius, at
         # the largest load; false where the point failed (no peak load).
         tire_bottomed=out["peak_load"] > bottoming_load(values),
+        strut_bottomed=strut_bottomed(out["peak_strut_compression"], values, problem.solver),
     )
     coefficient, density = values["model.wear_coefficient"], values["tire.tread_density"]
     if coefficient is not None:
@@ -233,6 +279,18 @@ def output_columns_of(problem, points, values, omega0, real, ints):
     # In file order: the columns that say what ran, then COLUMN_UNITS's.
     order = [name for name in columns if name not in COLUMN_UNITS] + list(COLUMN_UNITS)
     return {name: columns[name] for name in order if name in columns}
+
+
+def strut_bottomed(compression, values, solver):
+    """Whether each point's strut went past its stroke ``strut.stroke`` [m]:
+    its largest ``compression`` [m] beyond the stroke by more than the
+    solver's relative tolerance, within which a strut designed to use its
+    whole stroke (a preset's, at its design landing) may read past it. False
+    where no stroke is given, for a failed point and under the ramp (NaN)."""
+    stroke = values["strut.stroke"]
+    if stroke is None:
+        return np.zeros(len(compression), dtype=bool)
+    return compression > np.asarray(stroke) * (1.0 + solver.rtol)
 
 
 def certification_columns(out, values, radius, inertia, slip_ratio, speed):
