@@ -30,10 +30,9 @@ def estimate_time(config, grid):
     """A sentence on how long the grid would run here, from landings timed now."""
     import numpy as np
 
-    from .cancel import AbortFlag, Interrupted, call_interruptibly
     from .execution.chunks import IN_PROCESS_POINTS, load_kernels
     from .solve.kernels import missing, needed
-    from .solve.points import Problem, solve_points
+    from .solve.points import Problem
 
     n = min(SAMPLE_LANDINGS, grid.size)
     # Spread over the grid in exact integers (a float would round past its end).
@@ -50,27 +49,39 @@ def estimate_time(config, grid):
     load_kernels(problem)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
     on = f"on {workers} worker{'s' if workers > 1 else ''}"
-    # The landings run in a thread (Ctrl-C is heard meanwhile), stopped by the
-    # abort flag once they have had their budget: check stays quick.
-    abort = AbortFlag()
-    timer = threading.Timer(ESTIMATE_BUDGET, abort.set)
     begun = time.perf_counter()
-    timer.start()
-    try:
-        call_interruptibly(solve_points, abort, problem, points, None, abort)
-    except Interrupted:
+    if budgeted_landings(problem, points) is None:
         least = grid.size * ESTIMATE_BUDGET / len(index) / workers
         return (
             f"at least {format_duration(least)} {on} ({len(index)} of its landings took more "
             f"than {ESTIMATE_BUDGET:g} s; not timed further)"
         )
-    finally:
-        timer.cancel()
     each = (time.perf_counter() - begun) / len(index)
     return (
         f"about {format_duration(grid.size * each / workers)} {on} ({each * 1e3:.3g} ms a landing, "
         f"{len(index)} of its landings timed now)"
     )
+
+
+def budgeted_landings(problem, points):
+    """:func:`~spinup_cli.solve.points.solve_points` of ``points``, or None when
+    they take more than :data:`ESTIMATE_BUDGET`: check stays quick.
+
+    The landings run in a thread (Ctrl-C is heard meanwhile), stopped by the
+    abort flag once they have had their budget.
+    """
+    from .cancel import AbortFlag, Interrupted, call_interruptibly
+    from .solve.points import solve_points
+
+    abort = AbortFlag()
+    timer = threading.Timer(ESTIMATE_BUDGET, abort.set)
+    timer.start()
+    try:
+        return call_interruptibly(solve_points, abort, problem, points, None, abort)
+    except Interrupted:
+        return None
+    finally:
+        timer.cancel()
 
 
 # An end of a continuous input that no min or max bounds is reached by no
@@ -409,25 +420,34 @@ def corner_landing_warnings(config):
     from .execution.chunks import load_kernels
     from .solve.kernels import missing, needed
     from .solve.model import WORST_END
-    from .solve.points import Problem, solve_points
+    from .solve.points import Problem
 
     problem = Problem.from_config(config)
     if missing(needed(problem), problem.model):
         return []
     load_kernels(problem)
     reach = _corner_values(config)
-    said = []
+    said, run = [], []
     for kind, worst in (("loads the tire hardest", {"sink_rate": max, **WORST_END}),
                         ("compresses the strut most", STRUT_WORST_END)):  # fmt: skip
         points, fixed = _corner_points(reach, worst)
-        rows = solve_points(problem, points)
+        if fixed in run:  # the same corner: said already
+            continue
+        run.append(fixed)
+        rows = budgeted_landings(problem, points)
+        if rows is None:
+            said.append(
+                f"the landing at the corner that {kind} was not checked: it takes more than "
+                f"{ESTIMATE_BUDGET:g} s"
+            )
+            continue
         where = ", ".join(_named(name, value) for name, value in fixed.items())
         for i, status in enumerate(rows["status"]):
             named = [f"{name} = {points[name][i]}" for name in points if name not in fixed]
             at = ", ".join([where, *named]) if where else ", ".join(named)
             if status != "ok":
                 said.append(f"the landing at the corner that {kind} ({at}) fails: {status}")
-            elif kind.startswith("compresses") and rows["strut_bottomed"][i]:
+            elif rows["strut_bottomed"][i]:
                 stroke = _stroke_at(config, points, i)
                 said.append(
                     f"the landing at the corner that {kind} ({at}) compresses the strut "

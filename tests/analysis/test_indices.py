@@ -287,9 +287,12 @@ def test_morris_and_sobol_name_the_same_most_influential_input_in_the_report_cas
     ranked = {}
     for config in (sobol, morris):
         indices = analyze(sweep(config), config.sensitivity)
-        ranked[config.sensitivity.method] = {
-            e["label"]: list(e["indices"]) for e in indices["results"]
-        }
+        ranked[config.sensitivity.method] = {e["label"]: e["indices"] for e in indices["results"]}
     assert len(ranked["sobol"]) == 3  # the static wheel's wear, the pre-spun's, their ratio
-    for label, order in ranked["sobol"].items():
-        assert ranked["morris"][label][0] == order[0], label
+    for label, indices in ranked["sobol"].items():
+        # Morris's first input is Sobol's first, or one whose total index
+        # Sobol cannot tell from it: their 95 % intervals overlap (the damper
+        # and the sink rate enter eq. 2's touchdown load as one product).
+        top = next(iter(indices.values()))
+        named = indices[next(iter(ranked["morris"][label]))]
+        assert named["ST"] + named["ST_conf"] >= top["ST"] - top["ST_conf"], label

@@ -123,7 +123,10 @@ RESUMABLE = campaign_text(1800, "sobol")  # 5400 rows in 85 chunks: worker proce
 def test_workers_kill_9_and_resume_give_the_same_file(write_config, tmp_path):
     config = write_config(RESUMABLE)
     clean = tmp_path / "clean.parquet"
-    assert invoke("sweep", config, "--output", clean, "--workers", 1, "--quiet").exit_code == 0
+    # Exit 1: a few of the Weibull's dampers put the tire through the runway,
+    # failures that each file must hold alike.
+    first = invoke("sweep", config, "--output", clean, "--workers", 1, "--quiet")
+    assert first.exit_code in (0, 1), first.output
     loaded = parse_config(RESUMABLE)
     for workers in (2, 3):
         out = tmp_path / f"w{workers}.parquet"
@@ -137,7 +140,7 @@ def test_workers_kill_9_and_resume_give_the_same_file(write_config, tmp_path):
     refused = invoke("sweep", changed, "--output", out, "--resume")
     assert refused.exit_code == 2 and "different config" in refused.output
     resumed = invoke("sweep", config, "--output", out, "--resume", "--quiet")
-    assert resumed.exit_code == 0, resumed.output
+    assert resumed.exit_code == first.exit_code, resumed.output
     assert out.read_bytes() == clean.read_bytes()
 
 

@@ -55,7 +55,9 @@ def test_report_numbers_match_the_sweeps(tmp_path):
         default.loc[default.slip_ratio == 0.0, "wear"].to_numpy()
         / default.loc[default.slip_ratio == 1.0, "wear"].to_numpy()
     )
-    assert f"runs from {ratio.min():.2%} to {ratio.max():.2%}" in text
+    assert f"runs from {np.nanmin(ratio):.2%} to {np.nanmax(ratio):.2%}" in text
+    failed = int((default.status != "ok").to_numpy().reshape(-1, 2).any(axis=1).sum())
+    assert (f"{failed} of the {len(default) // 2} sampled landings fail" in text) == (failed > 0)
     indices = json.loads(default.attrs["spinup"]["sensitivity"])["results"]
     sink = [entry["indices"]["sink_rate"]["ST"] for entry in indices]
     assert f"| sink_rate | {sink[0]:.3f} | {sink[1]:.3f} | {sink[2]:.3f} | " in text

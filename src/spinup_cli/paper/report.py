@@ -386,13 +386,34 @@ def _sensitivity_section(cases, best):
         "explains, alone and with the others (first-order S1 and the intervals: `spinup "
         f"summarize` of the files); the 95 % bootstrap half-widths are at most {half:.3f}. "
         "Rows are ranked by the default ratio's ST; results/sensitivity.png shows both "
-        "indices.",
+        "indices."
+        + "".join(
+            _failures_sentence(name, case)
+            for name, case in zip(("default", "closest"), cases, strict=True)
+        ),
         "",
         *lines,
         "",
         " ".join(meaning),
         "",
     ]
+
+
+def _failures_sentence(name, case):
+    """What the landings the model cannot stand for take out of one analysis."""
+    indices = case["indices"]
+    failed = indices["failed_landings"]
+    if not failed:
+        return ""
+    kept = min(entry["groups"] for entry in indices["results"])
+    return (
+        f" Under the {name} switches {failed} of the {indices['landings']} sampled landings "
+        "fail at one slip or both, their tire "
+        f"deflected past its free radius at the ranges' heavy corners (docs/model.md, "
+        f'"Where the model stops being valid"): {indices["samples"] - kept} of the '
+        f"{indices['samples']} groups are left out, so the indices describe the landings the "
+        "model can stand for."
+    )
 
 
 def _plain_words(default, best, ranking, ratio, spinup, touchdown_load, prespun_slip0):
