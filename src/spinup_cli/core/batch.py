@@ -21,6 +21,7 @@ from .control import (
     out_of_steps,
     reaches_max_step,
     step_limit,
+    stick_binds,
     tally,
 )
 from .dopri import accept, begin, record_events, strut_stroke, write_results
@@ -68,7 +69,6 @@ def take_plain_steps(
     lane_fixed,
     lane_max_step,
     lane_max_steps,
-    limit,
     stats,
     counts,
     rows,
@@ -92,8 +92,9 @@ def take_plain_steps(
     others = 0
     for lane in range(lanes):
         fixed = lane_fixed[lane]
-        limit[lane] = step_limit(lane_max_step[lane], obs[OBS_LOAD, lane], lane_model(P, lane))
-        grows = (~retried[lane]) & reaches_max_step(err[lane], h[lane], limit[lane])
+        # max_step bounds the step unless the stick's does (control.step_limit).
+        free = ~stick_binds(lane_max_step[lane], obs[OBS_LOAD, lane], lane_model(P, lane))
+        grows = (~retried[lane]) & free & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
         crossing = spinup_crossed(
             stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane]
         )
@@ -134,7 +135,7 @@ def take_plain_steps(
         stats[LAST_SLIP, lane] = obs[OBS_SLIP, lane] if take else stats[LAST_SLIP, lane]
         counts[STEPS, lane] += 1 if take else 0
         t[lane] = t[lane] + h[lane] if take else t[lane]
-        grown = h[lane] if lane_fixed[lane] else limit[lane]
+        grown = h[lane] if lane_fixed[lane] else lane_max_step[lane]
         h[lane] = grown if take else h[lane]
     return others
 
@@ -191,7 +192,6 @@ def land_points(
     lane_max_step = np.ones(lanes)
     lane_max_steps = np.ones(lanes, dtype=np.int64)
     lane_fixed = np.zeros(lanes, dtype=np.bool_)
-    limit = np.zeros(lanes)  # each lane's adaptive step bound this step (control.step_limit)
     err = np.zeros(lanes)
     check = np.zeros(lanes)
     t = np.zeros(lanes)
@@ -268,7 +268,6 @@ def land_points(
             lane_fixed,
             lane_max_step,
             lane_max_steps,
-            limit,
             stats,
             counts,
             rows,
@@ -282,8 +281,9 @@ def land_points(
             if k < 0 or plain[lane]:
                 continue
             s = settings_at(solvers, solver_of[k])
+            limit = step_limit(s.max_step, obs[OBS_LOAD, lane], lane_model(P, lane))
             outcome, h_next, rejected, status = control(
-                err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s, limit[lane]
+                err[lane], math.isfinite(check[lane]), h[lane], retried[lane], s, limit
             )
             tally(counts, lane, rejected, status)
             finished = outcome == FAIL

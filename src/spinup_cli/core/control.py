@@ -158,8 +158,19 @@ def stick_step(load, p):
 
 @inline
 def step_limit(max_step, load, p):
-    """The adaptive step's bound [s]: [solver] max_step, or :func:`stick_step` below it."""
-    return min(max_step, stick_step(load, p))
+    """The adaptive step's bound [s]: [solver] max_step, or :func:`stick_step`
+    where it binds (:func:`stick_binds`, the one test every pass makes)."""
+    return stick_step(load, p) if stick_binds(max_step, load, p) else max_step
+
+
+@inline
+def stick_binds(max_step, load, p):
+    """Whether :func:`stick_step` is below ``max_step`` [s] under ``load`` [N],
+    ``(ω_b max_step)^2 > (2π / STICK_STEPS)^2``: by products alone, so that a
+    vectorised pass that takes max_step where it does not bind needs no
+    square root or division."""
+    reach = p.tire_radius * max_step
+    return p.sigma0 * load * p.per_inertia * reach * reach > (2.0 * math.pi / STICK_STEPS) ** 2
 
 
 @inline
