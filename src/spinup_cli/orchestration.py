@@ -35,7 +35,14 @@ from .execution.chunks import (
 )
 from .execution.progress import Silent
 from .output.checkpoints import Checkpoints, add_metadata, check_complete
-from .output.files import OutputInUse, is_disk_full, output_problem
+from .output.files import (
+    OutputInUse,
+    is_disk_full,
+    make_folders,
+    output_problem,
+    remove_folders,
+    write_error,
+)
 from .output.lock import SweepLock
 from .output.reader import read_metadata
 from .output.schema import META_PREFIX, count_bottomed, count_failures, schema, to_table
@@ -244,18 +251,12 @@ def _prepare(config, output, plan, resume, force):
 
 def _output_folder(output):
     """Create the output's folder; return the folders created (to undo on refusal)."""
-    made = []
-    folder = output.parent
-    while not folder.exists():
-        made.append(folder)
-        folder = folder.parent
     try:
-        output.parent.mkdir(parents=True, exist_ok=True)
+        return make_folders(output)
     except OSError as exc:
         raise SweepError(
             f"cannot create the output folder {output.parent}: {exc.strerror}"
         ) from None
-    return made
 
 
 def sweep_to_file(
@@ -322,13 +323,13 @@ def sweep_to_file(
     try:
         lock.acquire()
     except OutputInUse as exc:
-        _remove_folders(made)
+        remove_folders(made)
         raise SweepError(
             f"{output} is being written by {exc}; wait for it to finish or stop it "
             "(its completed chunks are kept for --resume), or choose another --output"
         ) from None
     except OSError as exc:
-        _remove_folders(made)
+        remove_folders(made)
         # The lock is the first file made beside the output: where it cannot
         # be made, neither can the output (a read-only or pseudo file system).
         raise SweepError(
@@ -358,15 +359,7 @@ def sweep_to_file(
     finally:
         lock.release()
         if refused:  # nothing written: the folders made for it go too
-            _remove_folders(made)
-
-
-def _remove_folders(made):
-    for folder in made:  # innermost first
-        try:
-            folder.rmdir()
-        except OSError:
-            return
+            remove_folders(made)
 
 
 def _sweep_locked(config, output, resume, force, progress, backend, log, started, quiet=False):
@@ -434,10 +427,10 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     except KeyboardInterrupt:
         raise SweepInterrupted(_kept(checkpoints, plan, resumed, RESUME)) from None
     except OSError as exc:
+        what = write_error(exc)
         if is_disk_full(exc):
-            what, then = "the disk is full", "free some space, then rerun with --resume"
+            then = "free some space, then rerun with --resume"
         else:
-            what = "writing failed (" + " ".join(str(exc).split()) + ")"
             then = "rerun with --resume once that is fixed"
         raise SweepIncomplete(f"{what}; {_kept(checkpoints, plan, True, then)}") from None
     finally:

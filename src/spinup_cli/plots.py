@@ -21,6 +21,7 @@ from matplotlib.font_manager import FontProperties  # noqa: E402
 from matplotlib.ticker import MaxNLocator, ScalarFormatter  # noqa: E402
 
 from .analysis.indices import RANKED_BY
+from .output.files import new_file  # noqa: E402
 from .output.schema import label  # noqa: E402
 from .report import design_words  # noqa: E402
 
@@ -306,5 +307,9 @@ def history_figure(frame, units):
 
 
 def save(fig, path):
-    fig.savefig(path, format=FORMATS[path.suffix.lower()], dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
+    """Write the figure to ``path`` whole or not at all (:func:`~.output.files.new_file`)."""
+    try:
+        with new_file(path) as tmp:
+            fig.savefig(tmp, format=FORMATS[path.suffix.lower()], dpi=DPI, bbox_inches="tight")
+    finally:
+        plt.close(fig)

@@ -156,7 +156,6 @@ def test_missing_config_file(tmp_path):
         (["--slip", "2"], "--slip"),
         (["--speed", "-1"], "--speed"),
         (["--output", "history.txt"], ".parquet or .csv"),
-        (["--output", "missing/dir/h.parquet"], "does not exist"),
     ],
 )
 def test_run_bad_arguments(tmp_path, monkeypatch, args, message):

@@ -2,12 +2,13 @@
 
 import os
 import signal
+import sys
 from contextlib import contextmanager
 from pathlib import Path
 
 import click
 
-from .status_codes import EXIT_USAGE
+from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED, EXIT_USAGE
 
 
 class BadInput(click.ClickException):
@@ -63,17 +64,46 @@ def interruptible():
 
 
 def writable_target(path, option, suffixes=None):
+    """``path`` as a file a command may write (BadInput if it may not): the
+    name of a file, short enough for the temporary name it is written to
+    first, under folders that exist or can be made (:func:`written`)."""
+    from ..output.files import TMP_SUFFIX, name_problem
+
     path = Path(path)
     if suffixes and path.suffix.lower() not in suffixes:
         raise BadInput(f"{option} {path}: give a file ending in {' or '.join(suffixes)}")
+    problem = name_problem(path, len(TMP_SUFFIX), "the temporary file it is written to first")
+    if problem:
+        raise BadInput(f"{option} {path}: {problem}")
     if path.is_dir():
         raise BadInput(f"{option} {path}: is a folder; give a file name")
-    parent = path.parent
-    if not parent.is_dir():
-        raise BadInput(f"{option} {path}: the folder {parent} does not exist")
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise BadInput(f"{option} {path}: the folder {parent} is not writable")
+    existing = path.parent
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise BadInput(f"{option} {path}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise BadInput(f"{option} {path}: the folder {existing} is not writable")
     return path
+
+
+@contextmanager
+def written(path, option):
+    """Around the write of file ``path`` (given by ``option``), made with
+    :func:`spinup_cli.output.files.new_file`: a write error is one line and
+    exit 3, an interrupt exit 130; either leaves nothing of the file."""
+    from ..output.files import is_disk_full, write_error
+
+    try:
+        with interruptible():
+            yield
+    except OSError as exc:
+        then = "free some space or choose another" if is_disk_full(exc) else "choose another"
+        say(f"{option} {path}: {write_error(exc)}; nothing was written: {then} {option}")
+        sys.exit(EXIT_INCOMPLETE)
+    except KeyboardInterrupt:
+        say(f"interrupted; {path} was not written")
+        sys.exit(EXIT_INTERRUPTED)
 
 
 def holds_sweep_results(path):

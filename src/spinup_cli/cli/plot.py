@@ -12,6 +12,7 @@ from .common import (
     read_sweep_file,
     select_where,
     writable_target,
+    written,
 )
 
 
@@ -62,14 +63,20 @@ def plot(data_path, output, value, conditions):
         from .. import plots
     except ImportError:
         raise BadInput("spinup plot needs matplotlib: pip install 'spinup-cli[figures]'") from None
+    figure = _figure(plots, data_path, value, conditions)
+    with written(output, "--output"):
+        plots.save(figure, output)
+
+
+def _figure(plots, data_path, value, conditions):
+    """The figure of the file at ``data_path``, as :func:`plot` describes it."""
     history = _read_history(data_path)
     if history is not None:
         from ..columns import HISTORY_UNITS
 
         if conditions or given_on_command_line("value"):
             raise BadInput("--value and --where are for sweep files; a history is plotted whole")
-        plots.save(plots.history_figure(history, HISTORY_UNITS), output)
-        return
+        return plots.history_figure(history, HISTORY_UNITS)
     frame, units, axes, compare = read_sweep_file(data_path)
     indices = frame.attrs["spinup"].get("sensitivity")
     if indices is not None:  # an analysis: its indices, an output a panel
@@ -82,8 +89,7 @@ def plot(data_path, output, value, conditions):
                 outputs = ", ".join(dict.fromkeys(e["output"] for e in indices["results"]))
                 raise BadInput(f"--value {value}: not an output of this analysis; it has {outputs}")
             indices["results"] = chosen
-        plots.save(plots.sensitivity_figure(indices, units), output)
-        return
+        return plots.sensitivity_figure(indices, units)
     if "landing" in frame.columns:  # a campaign: its distributions, per compare level
         # The landing's index and the compare key are what the histograms are drawn over.
         plottable = plots.value_columns(frame, ("landing", compare))
@@ -94,8 +100,7 @@ def plot(data_path, output, value, conditions):
             )
         if conditions:
             raise BadInput("--where is for grid sweeps; a campaign is plotted per compare level")
-        plots.save(plots.campaign_figure(frame, value, compare, units), output)
-        return
+        return plots.campaign_figure(frame, value, compare, units)
     plottable = plots.value_columns(frame, axes)
     if value not in plottable:
         why = "not a number column" if value in frame.columns else "not a result column"
@@ -116,4 +121,4 @@ def plot(data_path, output, value, conditions):
             f"{data_path}: {frame[varying[0]].nunique()} values of {varying[0]}; choose fewer "
             f"with --where {varying[0]}=VALUE"
         )
-    plots.save(plots.sweep_figure(frame, value, varying, fixed, units), output)
+    return plots.sweep_figure(frame, value, varying, fixed, units)

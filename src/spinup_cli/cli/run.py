@@ -16,8 +16,9 @@ from .common import (
     load_config_or_exit,
     say,
     writable_target,
+    written,
 )
-from .status_codes import EXIT_FAILED_POINTS, EXIT_INTERRUPTED
+from .status_codes import EXIT_FAILED_POINTS, EXIT_INCOMPLETE, EXIT_INTERRUPTED
 
 
 def _format_value(name, value):
@@ -67,6 +68,7 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
                 f"--output {output}: holds the results of a sweep, which a history "
                 "would replace; give another file, or remove this one first"
             )
+        _check_history_size(config)
     from ..solve.kernels import landing_kernel_cached
     from ..solve.landing import run_landing
     from ..solve.model import landing_model
@@ -83,10 +85,10 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
     except KeyboardInterrupt:
         say("interrupted; nothing was written")
         sys.exit(EXIT_INTERRUPTED)
-    if output is not None:
-        from ..output.writer import write_history
-
-        write_history(result.history, output)
+    except MemoryError:
+        say(f"the landing's history did not fit in memory; {_smaller_history(config)}")
+        sys.exit(EXIT_INCOMPLETE)
+    # The summary first: a history that cannot be written does not lose it.
     if as_json:
         clean = {
             k: (None if isinstance(v, float) and not math.isfinite(v) else v)
@@ -97,7 +99,48 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
         width = max(map(len, result.summary))
         for name, value in result.summary.items():
             click.echo(f"{name:<{width}}  {_format_value(name, value)}")
-        if output is not None:
+    if output is not None:
+        from ..output.writer import write_history
+
+        with written(output, "--output"):
+            write_history(result.history, output)
+        if not as_json:
             click.echo(f"{'history':<{width}}  {output} ({len(result.history)} steps)")
     if result.summary["status"] != "ok":
         sys.exit(EXIT_FAILED_POINTS)
+
+
+def _shortest_step(solver):
+    """The key of the shortest step the solver takes (the step control's floor)."""
+    return "step" if solver.method == "fixed" else "min_step"
+
+
+def _smaller_history(config):
+    key = _shortest_step(config.solver)
+    return f"lower [solver] max_steps or raise {key}, or leave out --output"
+
+
+def _check_history_size(config):
+    """Refuse a history that may not fit in this machine's memory, as a
+    campaign's results are refused (:func:`spinup_cli.config.sampled.check_rows`).
+
+    Its rows, one per accepted step and one at touchdown, are at most
+    ``max_steps`` + 1 (the step budget counts every step), and at most
+    ``duration / min_step`` + 2 (``step`` for the fixed method), the step
+    control's floor; the kernel holds them whole, a float64 each column.
+    """
+    from ..columns import HISTORY_UNITS
+    from ..config.sampled import in_bytes, physical_memory
+
+    solver = config.solver
+    key = _shortest_step(solver)
+    rows = min(solver.max_steps + 1, math.ceil(solver.duration / getattr(solver, key)) + 2)
+    columns = len(HISTORY_UNITS)
+    memory, size = physical_memory(), rows * columns * 8
+    if memory is not None and size > memory:
+        raise BadInput(
+            f"--output: the landing's history, up to {rows} rows (the fewer of [solver] "
+            f"max_steps and duration / {key}) x {columns} columns x 8 bytes = "
+            f"{in_bytes(size)}, is held whole in memory, more than this machine's memory "
+            f"({in_bytes(memory)}); {_smaller_history(config)}"
+        )

@@ -23,19 +23,31 @@ def output_problem(path):
     """
     path = Path(path)
     longest = max(map(len, SIDE_SUFFIXES))
-    try:
-        limit = os.pathconf(path.parent if path.parent.is_dir() else ".", "PC_NAME_MAX")
-    except (OSError, ValueError):
-        limit = 255
-    if len(os.fsencode(path.name)) + longest > limit:
-        return (
-            f"the file name is {len(os.fsencode(path.name))} bytes long; with {longest} more "
-            f"for the checkpoint folder beside it, at most {limit - longest} fit here"
-        )
+    problem = name_problem(path, longest, "the checkpoint folder beside it")
+    if problem:
+        return problem
     if path.is_dir():
         return "is a folder; give a file name"
     if path.suffix.lower() != ".parquet":
         return f"a sweep writes Parquet: give a file name ending in .parquet, not {path.name!r}"
+    return None
+
+
+def name_problem(path, extra, what):
+    """Why ``path``'s file name is too long for its file system once ``extra``
+    bytes are added to it for ``what`` (a name made from it), in words; None
+    if it fits."""
+    path = Path(path)
+    try:
+        limit = os.pathconf(path.parent if path.parent.is_dir() else ".", "PC_NAME_MAX")
+    except (OSError, ValueError):
+        limit = 255
+    length = len(os.fsencode(path.name))
+    if length + extra > limit:
+        return (
+            f"the file name is {length} bytes long; with {extra} more for {what}, "
+            f"at most {limit - extra} fit here"
+        )
     return None
 
 
@@ -46,6 +58,16 @@ def is_disk_full(exc):
     )
 
 
+def write_error(exc):
+    """What an OSError of a write was, in words: a full disk, or the system's reason."""
+    if is_disk_full(exc):
+        return "the disk is full"
+    return "writing failed (" + " ".join(str(exc).split()) + ")"
+
+
+TMP_SUFFIX = ".tmp"  # of the name a file is written to before it is renamed into place
+
+
 @contextmanager
 def atomic_path(path, tmp=None):
     """Yield a temporary name (``tmp``, default beside ``path``); rename it
@@ -54,9 +76,47 @@ def atomic_path(path, tmp=None):
     A reader never sees a half-written file, and a failure leaves nothing.
     """
     path = Path(path)
-    tmp = Path(tmp) if tmp is not None else path.with_name(path.name + ".tmp")
+    tmp = Path(tmp) if tmp is not None else path.with_name(path.name + TMP_SUFFIX)
     try:
         yield tmp
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def make_folders(path):
+    """Create the missing folders above file ``path``; return those made,
+    innermost first (for :func:`remove_folders`). OSError where one cannot be."""
+    made = []
+    folder = Path(path).parent
+    while not folder.exists():
+        made.append(folder)
+        folder = folder.parent
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    return made
+
+
+def remove_folders(made):
+    """Remove the folders :func:`make_folders` made, innermost first, while empty."""
+    for folder in made:
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+
+
+@contextmanager
+def new_file(path):
+    """Yield the temporary name to write file ``path`` to (:func:`atomic_path`),
+    the missing folders above it made first.
+
+    A failure leaves neither the file nor the folders made for it: what was
+    at ``path`` before stays as it was.
+    """
+    made = make_folders(path)
+    try:
+        with atomic_path(path) as tmp:
+            yield tmp
+    except BaseException:
+        remove_folders(made)
+        raise

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from .files import atomic_path
+from .files import new_file
 from .schema import count_bottomed, count_failures
 
 
@@ -58,8 +58,9 @@ class GridOrderWriter:
 
 
 def write_history(frame, path):
-    """A landing's time history, as Parquet or CSV by the file's suffix."""
-    with atomic_path(path) as tmp:
+    """A landing's time history, as Parquet or CSV by the file's suffix
+    (:func:`~.files.new_file`: whole or not at all)."""
+    with new_file(path) as tmp:
         if Path(path).suffix.lower() == ".csv":
             frame.to_csv(tmp, index=False)
         else:
