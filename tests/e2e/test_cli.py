@@ -354,6 +354,31 @@ def test_show_asks_for_where_when_slices_are_too_many(tmp_path):
     assert "21 slices of sink_rate (21 values)" in result.output and "--where" in result.output
 
 
+def test_show_and_plot_take_a_value_as_they_print_it(tmp_path):
+    """0.5 to 3 in 99 steps: 0.525253 is how the second sink rate, 0.5252525..., is
+    printed in titles and in the list of values --where could take."""
+    config = tmp_path / "fine.toml"
+    config.write_text(
+        "[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = [0.0, 1.0]\n"
+        "sink_rate = { start = 0.5, stop = 3.0, num = 100 }\n"
+    )
+    out = tmp_path / "fine.parquet"
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    refused = invoke("show", out, "--rows", "slip_ratio", "--where", "sink_rate=0.51")
+    assert refused.exit_code == 2 and "it has 0.5, 0.525253, 0.550505, " in refused.output
+    shown = invoke("show", out, "--rows", "slip_ratio", "--where", "sink_rate=0.525253")
+    assert shown.exit_code == 0, shown.output
+    assert shown.output.splitlines()[0].endswith("at sink_rate = 0.525253 m/s")
+    rows = pd.read_parquet(out).query("sink_rate == 0.5 + 2.5 / 99")
+    table = [line.split() for line in shown.output.splitlines()[-2:]]
+    pairs = zip(rows.slip_ratio, rows.wear, strict=True)
+    assert table == [[f"{s:.1f}", f"{w:.0f}"] for s, w in pairs]
+    figure = tmp_path / "fine.png"
+    plotted = invoke("plot", out, "--where", "sink_rate=0.525253", "--output", figure)
+    assert plotted.exit_code == 0, plotted.output
+    assert figure.stat().st_size > 0
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
