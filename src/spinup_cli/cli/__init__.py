@@ -16,12 +16,14 @@ May import every layer below; nothing imports it.
 import gc
 import importlib
 import os
+import signal
 import sys
 import warnings
 
 import click
 
 from .. import __version__
+from .common import say, terminate_as_interrupt
 from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED
 
 #: Each command and the module (of this package) and function that define it.
@@ -43,6 +45,15 @@ class LazyCommands(click.Group):
 
     def list_commands(self, ctx):
         return sorted(COMMANDS)
+
+    def invoke(self, ctx):
+        # A command says what an interrupt left where it handles one; one that
+        # comes before (its imports, its config read) or after is said here.
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            say("interrupted")
+            ctx.exit(EXIT_INTERRUPTED)
 
     def get_command(self, ctx, name):
         if name not in COMMANDS:
@@ -85,6 +96,11 @@ def entry_point():
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     os.environ.setdefault("JE_ARROW_MALLOC_CONF", "background_thread:false")
     warnings.formatwarning = _format_warning
+    # From the start, not only once a command's work begins: SIGTERM would
+    # otherwise end the process silently (143), and SIGINT be lost where the
+    # caller ignores it (a background job of a non-interactive shell).
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, terminate_as_interrupt)
     try:
         main()
     except SystemExit as stop:

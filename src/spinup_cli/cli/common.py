@@ -41,7 +41,9 @@ def say(line):
     click.echo(f"spinup: {line}", err=True)
 
 
-def _terminate_as_interrupt(signum, frame):
+def terminate_as_interrupt(signum, frame):
+    """The handler of SIGINT and SIGTERM alike: a KeyboardInterrupt, which the
+    commands turn into exit 130 and a line on what was kept."""
     raise KeyboardInterrupt
 
 
@@ -53,7 +55,7 @@ def interruptible():
     shell starts with SIGINT ignored.
     """
     previous = {
-        signum: signal.signal(signum, _terminate_as_interrupt)
+        signum: signal.signal(signum, terminate_as_interrupt)
         for signum in (signal.SIGINT, signal.SIGTERM)
     }
     try:
