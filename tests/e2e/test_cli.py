@@ -88,6 +88,16 @@ def test_check_prints_derived_values_and_grid():
     assert "[grid] 77 points (11 slip_ratio x 7 touchdown_speed x 1 sink_rate)" in result.output
 
 
+def test_check_lists_as_many_points_as_asked_and_refuses_fewer_than_none():
+    listed = invoke("check", "configs/table3.toml", "--points", "0")
+    assert listed.exit_code == 0, listed.output
+    assert "  ... 77 more" in listed.output and "  0: " not in listed.output
+    refused = invoke("check", "configs/table3.toml", "--points", "-1")
+    assert refused.exit_code == 2
+    assert "Invalid value for '--points': -1 is not in the range x>=0" in refused.output
+    assert "[grid]" not in refused.output  # refused before anything is printed
+
+
 BAD_CONFIGS = [
     ("[aircraft]\nmas = 3.0\n", "aircraft.mas", ":2:"),
     ("[aircraft]\nmass = -1.0\n", "aircraft.mass", ":2:"),

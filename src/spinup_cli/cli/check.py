@@ -36,7 +36,13 @@ def _toml_value(value):
 @click.command()
 @CONFIG
 @SET
-@click.option("--points", default=5, show_default=True, help="Grid points to list.")
+@click.option(
+    "--points",
+    type=click.IntRange(min=0),
+    default=5,
+    show_default=True,
+    help="Grid points to list (0: none).",
+)
 def check(config_path, overrides, points):
     """Validate a config; print its parameters, derived values, grid and its cost. Runs nothing.
 
