@@ -2,6 +2,7 @@
 a compare key, what the output records, and the names it refuses."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -15,6 +16,7 @@ from spinup_cli.orchestration import sweep
 
 from processes import invoke
 
+ROOT = Path(__file__).resolve().parents[2]
 TIRE = '[model]\nvertical_load = "tire"\n[solver]\nmax_step = 2e-3\nduration = 0.5\n'
 FLEET = ("A320", "B738", "B77W")
 
@@ -56,9 +58,17 @@ def test_the_commands_say_which_keys_of_the_file_override_its_preset(write_confi
     result = invoke("check", config, "--set", "tire.mass=90.0")
     assert result.exit_code == 0
     assert (
-        "gives aircraft.mass, tire.mass, wheel.inertia itself: those override the preset A320"
-        in (result.output)
-    )
+        f"spinup: {config} gives aircraft.mass, wheel.inertia itself and --set gives tire.mass: "
+        "those override the preset A320\n"
+    ) in result.output
+    alone = invoke("check", config)
+    assert (
+        f"spinup: {config} gives aircraft.mass, wheel.inertia itself: those override the "
+        "preset A320\n"
+    ) in alone.output
+    by_set = invoke("check", "configs/baseline.toml", "--set", "aircraft.preset=B738")
+    assert "spinup: configs/baseline.toml gives aircraft.mass, " in by_set.output
+    assert "--set gives" not in by_set.output  # the --set gives the preset, no key of it
     quiet = invoke("check", write_config('[aircraft]\npreset = "A320"\n', "plain.toml"))
     assert "override the preset" not in quiet.output
 
@@ -190,3 +200,15 @@ def test_resume_refuses_a_changed_preset(write_config, tmp_path, changed_presets
     refused = invoke("sweep", config, "--output", out, "--resume")
     assert refused.exit_code == 2
     assert "the preset A320 changed" in refused.output
+
+
+def test_a_preset_under_a_config_that_writes_every_key_changes_nothing_but_is_recorded():
+    """docs/aircraft.md: --set aircraft.preset=B738 on configs/baseline.toml."""
+    text = (ROOT / "configs/baseline.toml").read_text()
+    plain = parse_config(text)
+    b738 = parse_config(text, overrides=["aircraft.preset=B738"])
+    resolved = b738.resolved()
+    assert resolved["aircraft"].pop("preset") == "B738"
+    assert set(resolved.pop("presets")) == {"B738"}
+    assert resolved == plain.resolved()  # every value, the name too
+    assert b738.digest() != plain.digest()

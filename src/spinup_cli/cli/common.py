@@ -29,12 +29,21 @@ def load_config_or_exit(path, overrides=()):
     except ConfigError as exc:
         raise BadInput(str(exc)) from None
     if config.preset_overridden:  # the rule, but a surprise on a config that writes every key
-        keys = ", ".join(config.preset_overridden)
-        say(
-            f"{path} (with its --set) gives {keys} itself: those override the preset "
-            f"{config.aircraft.preset}"
-        )
+        say(f"{_overriders(path, config)}: those override the preset {config.aircraft.preset}")
     return config
+
+
+def _overriders(path, config):
+    """Who gives the keys of its preset that a config overrides: ``PATH gives
+    KEYS itself``, ``--set gives KEYS``, or both."""
+    from ..config.overrides import parse_override
+
+    by_set = {".".join(parse_override(o)[:2]) for o in config.overrides}
+    written = [k for k in config.preset_overridden if k not in by_set]
+    set_keys = [k for k in config.preset_overridden if k in by_set]
+    said = [f"{path} gives {', '.join(written)} itself"] if written else []
+    said += [f"--set gives {', '.join(set_keys)}"] if set_keys else []
+    return " and ".join(said)
 
 
 def say(line):
