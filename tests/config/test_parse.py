@@ -1,11 +1,14 @@
 """parse_config on its own: TOML text in, a validated Config or one ConfigError out."""
 
 import math
+from pathlib import Path
 
 import pytest
 
 from spinup_cli.axes import AxisRange
 from spinup_cli.config import CampaignSpec, ConfigError, Distribution, parse_config
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_an_empty_config_is_the_baseline_with_every_default():
@@ -41,6 +44,33 @@ def test_set_overrides_the_file_and_is_blamed_for_its_own_bad_value():
     with pytest.raises(ConfigError) as caught:
         parse_config("[aircraft]\nmass = 2e5\n", overrides=["aircraft.mass=-1.0"])
     assert caught.value.source == "--set aircraft.mass=-1.0"
+
+
+WRITTEN = (ROOT / "configs/baseline.toml").read_text()  # a file that writes every key
+
+
+@pytest.mark.parametrize(
+    "override, key",
+    [
+        ("model.vertical_load=ramp", "model.ramp_load"),
+        ("model.wear_coefficient=1e-4", "model.hardness"),
+        ("solver.max_step=1e-7", "solver.min_step"),
+        ("solver.max_steps=10", "solver.duration"),
+    ],
+)
+def test_a_set_that_makes_another_key_wrong_is_blamed_not_the_file(override, key):
+    """The check fails at a key the file writes well, or not at all: the --set did it."""
+    with pytest.raises(ConfigError) as caught:
+        parse_config(WRITTEN, "baseline.toml", overrides=[override])
+    error = caught.value
+    assert (error.source, error.key, error.line) == (f"--set {override}", key, None)
+    # The same keys written in a file are blamed at the line of the key reported.
+    table, _, name = override.partition("=")[0].partition(".")
+    value = override.partition("=")[2]
+    value = f'"{value}"' if value == "ramp" else value
+    with pytest.raises(ConfigError) as written:
+        parse_config(f"[{table}]\n{name} = {value}\n", "own.toml")
+    assert written.value.source == "own.toml" and written.value.key == key
 
 
 def test_a_range_axis_stays_three_numbers_with_linspace_values():

@@ -49,10 +49,11 @@ def describe_error(error, text, source, overrides=None):
             table, key = (table, first) if table else (first, None)
     name = ".".join(part for part in (table, key) if part)
     setting = set_of(overrides, name, deeper=error["type"] == "extra_forbidden")
-    if setting is None and not error["loc"] and overrides:
-        # A check across tables (the tire against its rim, the static load
-        # against the tire) fails where a --set changed one of its keys: the
-        # file's line of the key it is reported at may hold a valid value.
+    if setting is None and len(error["loc"]) <= 1 and overrides:
+        # A check across keys, of a table or of tables (ramp_load wanted by
+        # the ramp, the tire against its rim), fails where a --set changed one
+        # of its keys: the file's line of the key it is reported at may hold a
+        # valid value, or be no line at all (a key the --set made necessary).
         keys = _CHECKED_TOGETHER.get(name, ())
         setting = next(((n, o) for n, o in overrides.items() if n in keys), None)
     if setting is not None:
@@ -63,8 +64,14 @@ def describe_error(error, text, source, overrides=None):
     return ConfigError(source, name, message, line)
 
 
-# The keys of each check across tables, by the key it is reported at.
+# The keys of each check across keys, by the key it is reported at.
 _CHECKED_TOGETHER = {
+    "model.ramp_load": ("model.vertical_load",),
+    "model.ramp_time": ("model.vertical_load",),
+    "model.hardness": ("model.wear_coefficient",),
+    "solver.min_step": ("solver.max_step",),
+    "solver.step": ("solver.method", "solver.duration"),
+    "solver.duration": ("solver.method", "solver.step", "solver.max_step", "solver.max_steps"),
     "tire.radius": ("tire.radius", "rim.radius"),
     "tire.vertical_stiffness": (
         "aircraft.mass", "aircraft.gravity", "aircraft.main_gear_wheels", "tire.radius",
