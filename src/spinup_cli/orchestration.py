@@ -180,6 +180,14 @@ def _changed_presets(held, config):
     )
 
 
+def _held_manifest(checkpoints):
+    """The manifest of the checkpoints there, or {} where it cannot be read."""
+    try:
+        return checkpoints.read_manifest()
+    except (OSError, ValueError):
+        return {}
+
+
 def _prepare(config, output, plan, resume, force):
     """Decide what may run, under the output's lock; raise SweepError if it may not.
 
@@ -197,11 +205,20 @@ def _prepare(config, output, plan, resume, force):
             raise SweepError(
                 f"{output} exists; pass --force to replace it or --resume to finish it"
             )
+        # An interrupted --force of this config, whose file is to replace the
+        # one there: continued below, as its interrupt said to.
+        replacing = checkpoints.exists() and _held_manifest(checkpoints) == _manifest(config, plan)
         try:
             finished = read_metadata(output)
         except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
-            raise SweepError(f"{output} exists and is not a readable sweep file ({exc})") from None
-        if finished.get("config_hash") != digest:
+            if not replacing:
+                raise SweepError(
+                    f"{output} exists and is not a readable sweep file ({exc})"
+                ) from None
+            finished = {}
+        if finished.get("config_hash") == digest:
+            return checkpoints, True
+        if not replacing:
             changed = _changed_presets(json.loads(finished.get("presets", "{}")), config)
             if changed:
                 raise SweepError(
@@ -211,17 +228,13 @@ def _prepare(config, output, plan, resume, force):
                 f"{output} holds a sweep of a different config; "
                 "pass --force to replace it, or another --output"
             )
-        return checkpoints, True
     if checkpoints.exists() and not force:
         if not resume:
             raise SweepError(
                 f"{checkpoints.folder} holds an unfinished sweep; "
                 "pass --resume to continue it or --force to start over"
             )
-        try:
-            manifest = checkpoints.read_manifest()
-        except (OSError, ValueError):
-            manifest = {}
+        manifest = _held_manifest(checkpoints)
         if manifest != _manifest(config, plan):
             changed = _changed_presets(manifest.get("presets"), config)
             if changed:
@@ -367,6 +380,8 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     plan = ChunkPlan.for_grid(grid)
     checkpoints, complete = _prepare(config, output, plan, resume, force)
     if complete:
+        if checkpoints.exists():
+            _settle_checkpoints(checkpoints, config, output, log, quiet)
         table = pq.read_table(output, columns=["status", "tire_bottomed"])
         return SweepReport(
             grid.size,
@@ -450,6 +465,24 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
         bottomed=in_order.bottomed,
         recomputed=tuple(chunk for chunk, _ in damaged),
     )
+
+
+def _settle_checkpoints(checkpoints, config, output, log, quiet):
+    """Checkpoints beside a complete output of the same config: an interrupted
+    rerun of it, whose every row the file holds, goes; another config's is
+    left for its own --resume. Either is said, unless ``quiet``."""
+    held = _held_manifest(checkpoints).get("config_hash")
+    if held == config.digest():
+        checkpoints.remove()
+        said = f"removed {checkpoints.folder}, an interrupted rerun of the sweep {output} holds"
+    else:
+        of = f" (hash {held[:12]})" if isinstance(held, str) else ""
+        said = (
+            f"{checkpoints.folder} holds an unfinished sweep of another config{of}, left "
+            "for that config's --resume"
+        )
+    if not quiet:
+        log(said)
 
 
 RESUME = "rerun with --resume"

@@ -301,3 +301,33 @@ def test_resume_says_how_many_chunks_it_reuses(write_config, tmp_path, monkeypat
     clean = tmp_path / "clean.parquet"
     assert invoke(command, config, "--output", clean, "--quiet").exit_code == 0
     assert out.read_bytes() == clean.read_bytes()
+
+
+def test_resume_finishes_an_interrupted_force_and_clears_a_finished_ones_checkpoints(
+    write_config, tmp_path
+):
+    """--force killed part-way leaves the old file and the new run's checkpoints;
+    its --resume (as its interrupt says) finishes it, whichever config the old
+    file holds, and a --resume with the old file's config leaves them alone."""
+    old, new = write_config(SMALL, "old.toml"), write_config(LONGER, "new.toml")
+    out, partial = tmp_path / "o.parquet", tmp_path / "o.parquet.partial"
+    assert invoke("sweep", old, "--output", out, "--quiet").exit_code == 0
+    kill_after_chunks(partial, 3, "sweep", new, "--output", out, "--force", "--quiet")
+    kept = invoke("sweep", old, "--output", out, "--resume")
+    assert kept.exit_code == 0 and "is already complete" in kept.output
+    digest = load_config(new).digest()
+    assert f"{partial} holds an unfinished sweep of another config (hash {digest[:12]}), " in (
+        kept.output
+    )
+    assert partial.is_dir()
+    finished = invoke("sweep", new, "--output", out, "--resume")
+    assert finished.exit_code == 0, finished.output
+    assert "resuming: " in finished.output and "5184 points, 0 failed" in finished.output
+    assert read_metadata(out)["config_hash"] == digest and not partial.exists()
+    # Interrupted again, on a file of its own config: the file holds every row.
+    kill_after_chunks(partial, 3, "sweep", new, "--output", out, "--force", "--quiet")
+    cleared = invoke("sweep", new, "--output", out, "--resume")
+    assert cleared.exit_code == 0, cleared.output
+    assert f"removed {partial}, an interrupted rerun of the sweep {out} holds" in cleared.output
+    assert "is already complete" in cleared.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new.toml", "o.parquet", "old.toml"]
