@@ -45,7 +45,14 @@ from .output.files import (
 )
 from .output.lock import SweepLock
 from .output.reader import read_metadata
-from .output.schema import META_PREFIX, count_bottomed, count_failures, schema, to_table
+from .output.schema import (
+    META_PREFIX,
+    count_bottomed,
+    count_failures,
+    counted,
+    schema,
+    to_table,
+)
 from .output.writer import GridOrderWriter
 from .solve.points import Problem
 
@@ -410,8 +417,8 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
         if resumed and not quiet:
             # What the resume saves, before the progress of what is left.
             log(
-                f"resuming: {len(done)} of {plan.count} chunks already done "
-                f"({sum(plan.size(c) for c in done)} of {plan.points} points)"
+                f"resuming: {len(done)} of {counted(plan.count, 'chunk')} already done "
+                f"({sum(plan.size(c) for c in done)} of {counted(plan.points, 'point')})"
             )
         checkpoints.start(_manifest(config, plan))
         problem = Problem.from_config(config)
@@ -500,7 +507,8 @@ def _kept(checkpoints, plan, keep_empty, then=RESUME):
         return "no chunk was complete, so nothing is kept"
     points = sum(plan.size(c) for c in chunks)
     return (
-        f"{len(chunks)} of {plan.count} chunks ({points} of {plan.points} points) are kept "
+        f"{len(chunks)} of {counted(plan.count, 'chunk')} ({points} of "
+        f"{counted(plan.points, 'point')}) are kept "
         f"in {checkpoints.folder}: {then}"
     )
 

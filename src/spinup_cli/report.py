@@ -9,6 +9,7 @@ import math
 
 from .analysis.indices import GROUP_NAMES, INDICES, METHOD_NAMES
 from .analysis.summary import MISSING_REASONS
+from .output.schema import counted
 
 
 def _point(values):
@@ -19,7 +20,7 @@ def _point(values):
 
 def _counts_line(count, noun, failures, bottomed):
     """E.g. "40 landings, 2 failed, 16 with the tire bottomed on its rim."."""
-    line = f"{count} {noun}, {failures} failed"
+    line = f"{counted(count, noun)}, {failures} failed"
     if bottomed is not None:
         line += f", {bottomed} with the tire bottomed on its rim (past the model's validity)"
     return line + "."
@@ -81,7 +82,7 @@ def summary_markdown(summary, title):
     units = summary["units"]
     if summary["kind"] == "grid":
         counts = _counts_line(
-            summary["points"], "points", summary["failures"], summary.get("tire_bottomed")
+            summary["points"], "point", summary["failures"], summary.get("tire_bottomed")
         )
         lines += [counts, ""]
         lines += ["| column | min | at | max | at |", "|---|---|---|---|---|"]
@@ -103,7 +104,7 @@ def summary_markdown(summary, title):
             f"## {heading}",
             "",
             _counts_line(
-                entry["landings"], "landings", entry["failures"], entry.get("tire_bottomed")
+                entry["landings"], "landing", entry["failures"], entry.get("tire_bottomed")
             ),
             "",
             "| column | n | mean | 95 % CI | sd | p5 | p50 | p95 | p99 |",

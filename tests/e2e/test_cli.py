@@ -98,6 +98,19 @@ def test_check_lists_as_many_points_as_asked_and_refuses_fewer_than_none():
     assert "[grid]" not in refused.output  # refused before anything is printed
 
 
+def test_a_count_of_one_is_singular(tmp_path):
+    config = tmp_path / "one.toml"
+    config.write_text("[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = 1.0\n")
+    checked = invoke("check", config)
+    assert "[grid] 1 point (1 slip_ratio x 1 touchdown_speed x 1 sink_rate)" in checked.output
+    assert "  slip_ratio [-]: 1 value, 1\n" in checked.output
+    assert " (1 row, before compression)" in checked.output
+    swept = invoke("sweep", config, "--output", tmp_path / "one.parquet")
+    assert swept.exit_code == 0 and "spinup: 1 point, 0 failed, 1 with the tire" in swept.output
+    again = invoke("sweep", config, "--output", tmp_path / "one.parquet", "--resume")
+    assert "is already complete: 1 point, 0 failed" in again.output
+
+
 BAD_CONFIGS = [
     ("[aircraft]\nmas = 3.0\n", "aircraft.mas", ":2:"),
     ("[aircraft]\nmass = -1.0\n", "aircraft.mass", ":2:"),
@@ -283,7 +296,7 @@ def test_check_sizes_a_huge_grid_without_memory(tmp_path):
     text, peak = check_with_peak(huge)
     assert "[grid] 1000000000000000000 points" in text
     assert "[cost] run time: " in text
-    assert "[cost] output: at most " in text and " TB " in text
+    assert "[cost] output: at most " in text and " EiB " in text
     # Axes of a million values each cost tens of MiB here at most; a grid
     # held in memory would not fit in the machine.
     assert peak - baseline < 150, (peak, baseline)

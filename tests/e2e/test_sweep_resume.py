@@ -268,7 +268,7 @@ def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
     monkeypatch.setattr(orchestration, "os", RenameRefused())
     result = invoke("sweep", config, "--output", out, "--quiet")
     assert result.exit_code == 3 and result.output.count("\n") == 1, result.output
-    assert "writing failed" in result.output and "1 of 1 chunks" in result.output
+    assert "writing failed" in result.output and "1 of 1 chunk (45 of 45 points)" in result.output
     monkeypatch.undo()
     resumed = invoke("sweep", config, "--output", out, "--resume")
     assert resumed.exit_code == 0

@@ -12,6 +12,7 @@ import warnings
 import numpy as np
 
 from ..design.sensitivity import require_salib, salib_problem
+from ..output.schema import counted
 
 #: What each method computes, and what its rows come in, in words.
 METHOD_NAMES = {"sobol": "Sobol' indices", "morris": "Morris elementary effects"}
@@ -87,8 +88,10 @@ def analyze(frame, spec):
             why = ", ".join(
                 part
                 for part in (
-                    f"{failed} landings failed" if failed else "",
-                    f"{nan} landings give no finite value" if nan else "",
+                    f"{counted(failed, 'landing')} failed" if failed else "",
+                    f"{counted(nan, 'landing')} {'gives' if nan == 1 else 'give'} no finite value"
+                    if nan
+                    else "",
                 )
                 if part
             )

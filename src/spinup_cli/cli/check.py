@@ -14,7 +14,7 @@ from ..preflight import (
     format_axis_value,
     point_text,
 )
-from .common import CONFIG, SET, format_size, interruptible, load_config_or_exit, say
+from .common import CONFIG, SET, interruptible, load_config_or_exit, say
 from .status_codes import EXIT_INTERRUPTED
 
 
@@ -49,8 +49,9 @@ def check(config_path, overrides, points):
     Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
     """
     from ..columns import output_columns
+    from ..config.sampled import in_bytes
     from ..design import design_of
-    from ..output.schema import row_bytes
+    from ..output.schema import counted, row_bytes
     from ..solve.model import DERIVED_UNITS, derived_values, validity_warnings
 
     config = load_config_or_exit(config_path, overrides)
@@ -97,7 +98,9 @@ def check(config_path, overrides, points):
         sys.exit(EXIT_INTERRUPTED)
     click.echo(f"[cost] run time: {estimate}")
     size = grid.size * row_bytes(output_columns(config))
-    click.echo(f"[cost] output: at most {format_size(size)} ({grid.size} rows, before compression)")
+    click.echo(
+        f"[cost] output: at most {in_bytes(size)} ({counted(grid.size, 'row')}, before compression)"
+    )
     # A grid's worst corner is its axes'; a campaign's or an analysis's, its inputs'.
     bottoming = validity_warnings(config) if config.sampled is None else corner_warnings(config)
     for warning in (*bottoming, *campaign_warnings(config)):
@@ -127,6 +130,7 @@ def _echo_points(grid, points):
 
 def _echo_sensitivity(design):
     from ..columns import column_unit
+    from ..output.schema import counted
 
     spec = design.spec
     levels = len(design.levels)
@@ -135,8 +139,8 @@ def _echo_sensitivity(design):
     else:
         what = f"Morris elementary effects on {spec.levels} levels: {spec.samples} trajectories"
     click.echo(
-        f"[sensitivity] {what} of {spec.group} landings, {spec.landings} landings x {levels} "
-        f"compare level{'s' if levels > 1 else ''} = {design.size} rows, seed {spec.seed}"
+        f"[sensitivity] {what} of {spec.group} landings, {counted(spec.landings, 'landing')} x "
+        f"{counted(levels, 'compare level')} = {counted(design.size, 'row')}, seed {spec.seed}"
     )
     for name, (low, high) in spec.inputs.items():
         click.echo(f"  {name} [{column_unit(name)}]: {low:g} to {high:g}")
@@ -153,12 +157,13 @@ def _echo_sensitivity(design):
 def _echo_campaign(campaign):
     from ..columns import column_unit
     from ..config.distributions import describe
+    from ..output.schema import counted
 
     spec = campaign.spec
     levels = len(campaign.levels)
     click.echo(
-        f"[campaign] {campaign.size} rows ({spec.landings} landings x {levels} compare "
-        f"level{'s' if levels > 1 else ''}), sampler {spec.sampler}, seed {spec.seed}"
+        f"[campaign] {counted(campaign.size, 'row')} ({counted(spec.landings, 'landing')} x "
+        f"{counted(levels, 'compare level')}), sampler {spec.sampler}, seed {spec.seed}"
     )
     for name, value in spec.inputs.items():
         click.echo(f"  {name} [{column_unit(name)}]: {describe(value)}")
@@ -180,9 +185,10 @@ def _echo_grid(grid):
 
     from ..axes import STRING_AXES, axis_at
     from ..columns import column_unit
+    from ..output.schema import counted
 
     shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
-    click.echo(f"[grid] {grid.size} points ({shape})")
+    click.echo(f"[grid] {counted(grid.size, 'point')} ({shape})")
     for (name, values), count in zip(grid.axes.items(), grid.shape, strict=True):
         if name in STRING_AXES:  # names, not a span
             span = ", ".join(str(v) for v in values)
@@ -190,4 +196,4 @@ def _echo_grid(grid):
             ends = [format_axis_value(v) for v in axis_at(values, np.array([0, count - 1]))]
             span = ends[0] if count == 1 else f"{ends[0]} to {ends[1]}"
         unit = column_unit(name)
-        click.echo(f"  {name} [{unit}]: {count} value{'s' if count > 1 else ''}, {span}")
+        click.echo(f"  {name} [{unit}]: {counted(count, 'value')}, {span}")

@@ -156,13 +156,6 @@ SET = click.option(
 )
 
 
-def format_size(nbytes):
-    for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
-        if nbytes >= size:
-            return f"{nbytes / size:.3g} {unit}"
-    return f"{nbytes:.0f} B"
-
-
 def given_on_command_line(name):
     """Whether option ``name`` was given on the command line (not a default)."""
     from click.core import ParameterSource

@@ -30,6 +30,7 @@ def compile_kernels(processes):
     Example: spinup compile --processes 1
     """
     from ..core.sources import cache_root
+    from ..output.schema import counted
     from ..solve.build import BuildFailed, baseline_model, build
     from ..solve.kernels import ALL, missing
 
@@ -37,7 +38,7 @@ def compile_kernels(processes):
     if not todo:
         click.echo(f"all {len(ALL)} kernels are built, in {cache_root()}")
         return
-    click.echo(f"building {len(todo)} of {len(ALL)} kernels into {cache_root()}:")
+    click.echo(f"building {len(todo)} of {counted(len(ALL), 'kernel')} into {cache_root()}:")
     for kernel in todo:
         click.echo(f"  {kernel}")
     try:
@@ -53,5 +54,6 @@ def compile_kernels(processes):
         click.echo(f"  {kernel}: {seconds:.1f} s, peak memory {peak / 2**20:.0f} MiB")
     processes = min(len(report.built), processes or os.cpu_count() or 1)
     click.echo(
-        f"built {len(report.built)} kernels in {report.wall_time:.1f} s, {processes} at a time"
+        f"built {counted(len(report.built), 'kernel')} in {report.wall_time:.1f} s, "
+        f"{processes} at a time"
     )

@@ -100,12 +100,14 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
         for name, value in result.summary.items():
             click.echo(f"{name:<{width}}  {_format_value(name, value)}")
     if output is not None:
+        from ..output.schema import counted
         from ..output.writer import write_history
 
         with written(output, "--output"):
             write_history(result.history, output)
         if not as_json:
-            click.echo(f"{'history':<{width}}  {output} ({len(result.history)} steps)")
+            rows = counted(len(result.history), "row")
+            click.echo(f"{'history':<{width}}  {output} ({rows}: touchdown and each step)")
     if result.summary["status"] != "ok":
         sys.exit(EXIT_FAILED_POINTS)
 

@@ -158,10 +158,13 @@ def run_sweep(config, config_path, output, backend, resume, force, quiet, annota
 
 def print_report(report, quiet):
     """The sweep's last line; failures are said even with --quiet."""
+    from ..output.schema import counted
+
+    points = counted(report.points, "point")
     bottomed = f", {report.bottomed} with the tire bottomed on its rim" if report.bottomed else ""
     if report.already_complete:
         line = (
-            f"{report.output} is already complete: {report.points} points, "
+            f"{report.output} is already complete: {points}, "
             f"{report.failures} failed{bottomed}; nothing to do"
         )
     else:
@@ -176,13 +179,13 @@ def print_report(report, quiet):
             else "every chunk from its checkpoint"
         )
         line = (
-            f"{report.points} points, {report.failures} failed{bottomed}, "
+            f"{points}, {report.failures} failed{bottomed}, "
             f"{report.wall_time:.1f} s{compiled}, {speed} -> {report.output}"
         )
     if not quiet:
         say(line)
     elif report.failures:
         say(
-            f"{report.failures} of {report.points} points failed (their status column says "
+            f"{report.failures} of {points} failed (their status column says "
             f"why) -> {report.output}"
         )
