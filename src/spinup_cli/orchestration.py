@@ -371,7 +371,13 @@ def sweep_to_file(
         )
         extra = annotate(output) if annotate is not None else None
         if extra:
-            add_metadata(output, extra)
+            try:
+                add_metadata(output, extra)
+            except OSError as exc:
+                raise SweepIncomplete(
+                    f"{write_error(exc)}: {output} holds every row, without what is added "
+                    "to its metadata; rerun with --resume once that is fixed"
+                ) from None
         return report
     except SweepError:
         refused = True

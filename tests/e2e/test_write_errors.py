@@ -139,3 +139,30 @@ def test_a_history_that_runs_out_of_memory_is_one_line(tmp_path, monkeypatch):
         "spinup: the landing's history did not fit in memory; lower [solver] max_steps or "
         "raise min_step, or leave out --output\n"
     )
+
+
+def test_an_analysis_whose_indices_cannot_be_added_is_one_line_and_resumes(tmp_path, monkeypatch):
+    from spinup_cli import orchestration
+    from spinup_cli.output.reader import read_metadata
+
+    config = tmp_path / "s.toml"
+    config.write_text(
+        "[solver]\nmax_step = 5e-3\n[sensitivity]\nsamples = 4\n[sensitivity.inputs]\n"
+        "touchdown_speed = { min = 70.0, max = 85.0 }\n"
+    )
+    out = tmp_path / "s.parquet"
+
+    def full(path, extra):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(orchestration, "add_metadata", full)
+    result = invoke("sensitivity", config, "--output", out, "--quiet")
+    assert result.exit_code == 3, result.output
+    assert result.output == (
+        f"spinup: the disk is full: {out} holds every row, without what is added to its "
+        "metadata; rerun with --resume once that is fixed\n"
+    )
+    monkeypatch.undo()
+    resumed = invoke("sensitivity", config, "--output", out, "--resume", "--quiet")
+    assert resumed.exit_code == 0, resumed.output
+    assert "sensitivity" in read_metadata(out)
