@@ -212,8 +212,9 @@ def _prepare(config, output, plan, resume, force):
             raise SweepError(
                 f"{output} exists; pass --force to replace it or --resume to finish it"
             )
-        # An interrupted --force of this config, whose file is to replace the
-        # one there: continued below, as its interrupt said to.
+        # Checkpoints of this config beside a file of another are an
+        # interrupted --force, whose interrupt says to rerun with --resume:
+        # resumed below, its file then replaces the one there.
         replacing = checkpoints.exists() and _held_manifest(checkpoints) == _manifest(config, plan)
         try:
             finished = read_metadata(output)

@@ -169,3 +169,21 @@ def test_one_lock_per_output_and_none_left_by_a_killed_holder(tmp_path):
         with pytest.raises(OutputInUse):
             SweepLock(out).acquire()
     assert not (tmp_path / "o.parquet.lock").exists()
+
+
+def test_folders_made_for_a_file_go_again_when_one_cannot_be_made(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    from spinup_cli.output.files import make_folders
+
+    real = Path.mkdir
+
+    def refuses_c(self, *args, **kwargs):
+        if self.name == "c" and self.parent.exists():  # once a and b are made
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "mkdir", refuses_c)
+    with pytest.raises(PermissionError):
+        make_folders(tmp_path / "a" / "b" / "c" / "out.parquet")
+    assert list(tmp_path.iterdir()) == []

@@ -1,4 +1,5 @@
-"""Output paths: what may be written, atomic replacement, and a full disk told apart."""
+"""Output paths: what may be written, the folders made for it, atomic replacement,
+and a write error in words (a full disk told apart)."""
 
 import errno
 import os
@@ -92,7 +93,11 @@ def make_folders(path):
     while not folder.exists():
         made.append(folder)
         folder = folder.parent
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    try:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        remove_folders(made)  # those made before the one that could not be
+        raise
     return made
 
 
@@ -101,8 +106,10 @@ def remove_folders(made):
     for folder in made:
         try:
             folder.rmdir()
+        except FileNotFoundError:
+            continue  # never made: the one that could not be
         except OSError:
-            return
+            return  # not empty: it, and so the folders above it, hold more than ours
 
 
 @contextmanager
