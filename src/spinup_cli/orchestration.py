@@ -35,10 +35,24 @@ from .execution.chunks import (
 )
 from .execution.progress import Silent
 from .output.checkpoints import Checkpoints, add_metadata, check_complete
-from .output.files import OutputInUse, is_disk_full, output_problem
+from .output.files import (
+    OutputInUse,
+    is_disk_full,
+    make_folders,
+    output_problem,
+    remove_folders,
+    write_error,
+)
 from .output.lock import SweepLock
 from .output.reader import read_metadata
-from .output.schema import META_PREFIX, count_bottomed, count_failures, schema, to_table
+from .output.schema import (
+    META_PREFIX,
+    count_bottomed,
+    count_failures,
+    counted,
+    schema,
+    to_table,
+)
 from .output.writer import GridOrderWriter
 from .solve.points import Problem
 
@@ -173,6 +187,14 @@ def _changed_presets(held, config):
     )
 
 
+def _held_manifest(checkpoints):
+    """The manifest of the checkpoints there, or {} where it cannot be read."""
+    try:
+        return checkpoints.read_manifest()
+    except (OSError, ValueError):
+        return {}
+
+
 def _prepare(config, output, plan, resume, force):
     """Decide what may run, under the output's lock; raise SweepError if it may not.
 
@@ -190,11 +212,21 @@ def _prepare(config, output, plan, resume, force):
             raise SweepError(
                 f"{output} exists; pass --force to replace it or --resume to finish it"
             )
+        # Checkpoints of this config beside a file of another are an
+        # interrupted --force, whose interrupt says to rerun with --resume:
+        # resumed below, its file then replaces the one there.
+        replacing = checkpoints.exists() and _held_manifest(checkpoints) == _manifest(config, plan)
         try:
             finished = read_metadata(output)
         except Exception as exc:  # noqa: BLE001 - any unreadable file is refused the same way
-            raise SweepError(f"{output} exists and is not a readable sweep file ({exc})") from None
-        if finished.get("config_hash") != digest:
+            if not replacing:
+                raise SweepError(
+                    f"{output} exists and is not a readable sweep file ({exc})"
+                ) from None
+            finished = {}
+        if finished.get("config_hash") == digest:
+            return checkpoints, True
+        if not replacing:
             changed = _changed_presets(json.loads(finished.get("presets", "{}")), config)
             if changed:
                 raise SweepError(
@@ -204,17 +236,13 @@ def _prepare(config, output, plan, resume, force):
                 f"{output} holds a sweep of a different config; "
                 "pass --force to replace it, or another --output"
             )
-        return checkpoints, True
     if checkpoints.exists() and not force:
         if not resume:
             raise SweepError(
                 f"{checkpoints.folder} holds an unfinished sweep; "
                 "pass --resume to continue it or --force to start over"
             )
-        try:
-            manifest = checkpoints.read_manifest()
-        except (OSError, ValueError):
-            manifest = {}
+        manifest = _held_manifest(checkpoints)
         if manifest != _manifest(config, plan):
             changed = _changed_presets(manifest.get("presets"), config)
             if changed:
@@ -244,18 +272,12 @@ def _prepare(config, output, plan, resume, force):
 
 def _output_folder(output):
     """Create the output's folder; return the folders created (to undo on refusal)."""
-    made = []
-    folder = output.parent
-    while not folder.exists():
-        made.append(folder)
-        folder = folder.parent
     try:
-        output.parent.mkdir(parents=True, exist_ok=True)
+        return make_folders(output)
     except OSError as exc:
         raise SweepError(
             f"cannot create the output folder {output.parent}: {exc.strerror}"
         ) from None
-    return made
 
 
 def sweep_to_file(
@@ -322,13 +344,13 @@ def sweep_to_file(
     try:
         lock.acquire()
     except OutputInUse as exc:
-        _remove_folders(made)
+        remove_folders(made)
         raise SweepError(
             f"{output} is being written by {exc}; wait for it to finish or stop it "
             "(its completed chunks are kept for --resume), or choose another --output"
         ) from None
     except OSError as exc:
-        _remove_folders(made)
+        remove_folders(made)
         # The lock is the first file made beside the output: where it cannot
         # be made, neither can the output (a read-only or pseudo file system).
         raise SweepError(
@@ -350,7 +372,13 @@ def sweep_to_file(
         )
         extra = annotate(output) if annotate is not None else None
         if extra:
-            add_metadata(output, extra)
+            try:
+                add_metadata(output, extra)
+            except OSError as exc:
+                raise SweepIncomplete(
+                    f"{write_error(exc)}: {output} holds every row, without what is added "
+                    "to its metadata; rerun with --resume once that is fixed"
+                ) from None
         return report
     except SweepError:
         refused = True
@@ -358,15 +386,7 @@ def sweep_to_file(
     finally:
         lock.release()
         if refused:  # nothing written: the folders made for it go too
-            _remove_folders(made)
-
-
-def _remove_folders(made):
-    for folder in made:  # innermost first
-        try:
-            folder.rmdir()
-        except OSError:
-            return
+            remove_folders(made)
 
 
 def _sweep_locked(config, output, resume, force, progress, backend, log, started, quiet=False):
@@ -374,6 +394,8 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     plan = ChunkPlan.for_grid(grid)
     checkpoints, complete = _prepare(config, output, plan, resume, force)
     if complete:
+        if checkpoints.exists():
+            _settle_checkpoints(checkpoints, config, output, log, quiet)
         table = pq.read_table(output, columns=["status", "tire_bottomed"])
         return SweepReport(
             grid.size,
@@ -402,8 +424,8 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
         if resumed and not quiet:
             # What the resume saves, before the progress of what is left.
             log(
-                f"resuming: {len(done)} of {plan.count} chunks already done "
-                f"({sum(plan.size(c) for c in done)} of {plan.points} points)"
+                f"resuming: {len(done)} of {counted(plan.count, 'chunk')} already done "
+                f"({sum(plan.size(c) for c in done)} of {counted(plan.points, 'point')})"
             )
         checkpoints.start(_manifest(config, plan))
         problem = Problem.from_config(config)
@@ -434,10 +456,10 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     except KeyboardInterrupt:
         raise SweepInterrupted(_kept(checkpoints, plan, resumed, RESUME)) from None
     except OSError as exc:
+        what = write_error(exc)
         if is_disk_full(exc):
-            what, then = "the disk is full", "free some space, then rerun with --resume"
+            then = "free some space, then rerun with --resume"
         else:
-            what = "writing failed (" + " ".join(str(exc).split()) + ")"
             then = "rerun with --resume once that is fixed"
         raise SweepIncomplete(f"{what}; {_kept(checkpoints, plan, True, then)}") from None
     finally:
@@ -459,6 +481,24 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
     )
 
 
+def _settle_checkpoints(checkpoints, config, output, log, quiet):
+    """Checkpoints beside a complete output of the same config: an interrupted
+    rerun of it, whose every row the file holds, goes; another config's is
+    left for its own --resume. Either is said, unless ``quiet``."""
+    held = _held_manifest(checkpoints).get("config_hash")
+    if held == config.digest():
+        checkpoints.remove()
+        said = f"removed {checkpoints.folder}, an interrupted rerun of the sweep {output} holds"
+    else:
+        of = f" (hash {held[:12]})" if isinstance(held, str) else ""
+        said = (
+            f"{checkpoints.folder} holds an unfinished sweep of another config{of}, left "
+            "for that config's --resume"
+        )
+    if not quiet:
+        log(said)
+
+
 RESUME = "rerun with --resume"
 
 
@@ -474,7 +514,8 @@ def _kept(checkpoints, plan, keep_empty, then=RESUME):
         return "no chunk was complete, so nothing is kept"
     points = sum(plan.size(c) for c in chunks)
     return (
-        f"{len(chunks)} of {plan.count} chunks ({points} of {plan.points} points) are kept "
+        f"{len(chunks)} of {counted(plan.count, 'chunk')} ({points} of "
+        f"{counted(plan.points, 'point')}) are kept "
         f"in {checkpoints.folder}: {then}"
     )
 

@@ -88,6 +88,29 @@ def test_check_prints_derived_values_and_grid():
     assert "[grid] 77 points (11 slip_ratio x 7 touchdown_speed x 1 sink_rate)" in result.output
 
 
+def test_check_lists_as_many_points_as_asked_and_refuses_fewer_than_none():
+    listed = invoke("check", "configs/table3.toml", "--points", "0")
+    assert listed.exit_code == 0, listed.output
+    assert "  ... 77 more" in listed.output and "  0: " not in listed.output
+    refused = invoke("check", "configs/table3.toml", "--points", "-1")
+    assert refused.exit_code == 2
+    assert "Invalid value for '--points': -1 is not in the range x>=0" in refused.output
+    assert "[grid]" not in refused.output  # refused before anything is printed
+
+
+def test_a_count_of_one_is_singular(tmp_path):
+    config = tmp_path / "one.toml"
+    config.write_text("[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = 1.0\n")
+    checked = invoke("check", config)
+    assert "[grid] 1 point (1 slip_ratio x 1 touchdown_speed x 1 sink_rate)" in checked.output
+    assert "  slip_ratio [-]: 1 value, 1\n" in checked.output
+    assert " (1 row, before compression)" in checked.output
+    swept = invoke("sweep", config, "--output", tmp_path / "one.parquet")
+    assert swept.exit_code == 0 and "spinup: 1 point, 0 failed, 1 with the tire" in swept.output
+    again = invoke("sweep", config, "--output", tmp_path / "one.parquet", "--resume")
+    assert "is already complete: 1 point, 0 failed" in again.output
+
+
 BAD_CONFIGS = [
     ("[aircraft]\nmas = 3.0\n", "aircraft.mas", ":2:"),
     ("[aircraft]\nmass = -1.0\n", "aircraft.mass", ":2:"),
@@ -156,7 +179,6 @@ def test_missing_config_file(tmp_path):
         (["--slip", "2"], "--slip"),
         (["--speed", "-1"], "--speed"),
         (["--output", "history.txt"], ".parquet or .csv"),
-        (["--output", "missing/dir/h.parquet"], "does not exist"),
     ],
 )
 def test_run_bad_arguments(tmp_path, monkeypatch, args, message):
@@ -274,7 +296,7 @@ def test_check_sizes_a_huge_grid_without_memory(tmp_path):
     text, peak = check_with_peak(huge)
     assert "[grid] 1000000000000000000 points" in text
     assert "[cost] run time: " in text
-    assert "[cost] output: at most " in text and " TB " in text
+    assert "[cost] output: at most " in text and " EiB " in text
     # Axes of a million values each cost tens of MiB here at most; a grid
     # held in memory would not fit in the machine.
     assert peak - baseline < 150, (peak, baseline)
@@ -353,6 +375,31 @@ def test_show_asks_for_where_when_slices_are_too_many(tmp_path):
     result = invoke("show", out)
     assert result.exit_code == 2
     assert "21 slices of sink_rate (21 values)" in result.output and "--where" in result.output
+
+
+def test_show_and_plot_take_a_value_as_they_print_it(tmp_path):
+    """0.5 to 3 in 99 steps: 0.525253 is how the second sink rate, 0.5252525..., is
+    printed in titles and in the list of values --where could take."""
+    config = tmp_path / "fine.toml"
+    config.write_text(
+        "[solver]\nmax_step = 5e-3\n[sweep]\nslip_ratio = [0.0, 1.0]\n"
+        "sink_rate = { start = 0.5, stop = 3.0, num = 100 }\n"
+    )
+    out = tmp_path / "fine.parquet"
+    assert invoke("sweep", config, "--output", out, "--quiet").exit_code == 0
+    refused = invoke("show", out, "--rows", "slip_ratio", "--where", "sink_rate=0.51")
+    assert refused.exit_code == 2 and "it has 0.5, 0.525253, 0.550505, " in refused.output
+    shown = invoke("show", out, "--rows", "slip_ratio", "--where", "sink_rate=0.525253")
+    assert shown.exit_code == 0, shown.output
+    assert shown.output.splitlines()[0].endswith("at sink_rate = 0.525253 m/s")
+    rows = pd.read_parquet(out).query("sink_rate == 0.5 + 2.5 / 99")
+    table = [line.split() for line in shown.output.splitlines()[-2:]]
+    pairs = zip(rows.slip_ratio, rows.wear, strict=True)
+    assert table == [[f"{s:.1f}", f"{w:.0f}"] for s, w in pairs]
+    figure = tmp_path / "fine.png"
+    plotted = invoke("plot", out, "--where", "sink_rate=0.525253", "--output", figure)
+    assert plotted.exit_code == 0, plotted.output
+    assert figure.stat().st_size > 0
 
 
 @pytest.mark.parametrize(

@@ -2,12 +2,13 @@
 
 import os
 import signal
+import sys
 from contextlib import contextmanager
 from pathlib import Path
 
 import click
 
-from .status_codes import EXIT_USAGE
+from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED, EXIT_USAGE
 
 
 class BadInput(click.ClickException):
@@ -28,19 +29,30 @@ def load_config_or_exit(path, overrides=()):
     except ConfigError as exc:
         raise BadInput(str(exc)) from None
     if config.preset_overridden:  # the rule, but a surprise on a config that writes every key
-        keys = ", ".join(config.preset_overridden)
-        say(
-            f"{path} (with its --set) gives {keys} itself: those override the preset "
-            f"{config.aircraft.preset}"
-        )
+        say(f"{_overriders(path, config)}: those override the preset {config.aircraft.preset}")
     return config
+
+
+def _overriders(path, config):
+    """Who gives the keys of its preset that a config overrides: ``PATH gives
+    KEYS itself``, ``--set gives KEYS``, or both."""
+    from ..config.overrides import parse_override
+
+    by_set = {".".join(parse_override(o)[:2]) for o in config.overrides}
+    written = [k for k in config.preset_overridden if k not in by_set]
+    set_keys = [k for k in config.preset_overridden if k in by_set]
+    said = [f"{path} gives {', '.join(written)} itself"] if written else []
+    said += [f"--set gives {', '.join(set_keys)}"] if set_keys else []
+    return " and ".join(said)
 
 
 def say(line):
     click.echo(f"spinup: {line}", err=True)
 
 
-def _terminate_as_interrupt(signum, frame):
+def terminate_as_interrupt(signum, frame):
+    """The handler of SIGINT and SIGTERM alike: a KeyboardInterrupt, which the
+    commands turn into exit 130 and a line on what was kept."""
     raise KeyboardInterrupt
 
 
@@ -52,7 +64,7 @@ def interruptible():
     shell starts with SIGINT ignored.
     """
     previous = {
-        signum: signal.signal(signum, _terminate_as_interrupt)
+        signum: signal.signal(signum, terminate_as_interrupt)
         for signum in (signal.SIGINT, signal.SIGTERM)
     }
     try:
@@ -63,17 +75,46 @@ def interruptible():
 
 
 def writable_target(path, option, suffixes=None):
+    """``path`` as a file a command may write (BadInput if it may not): the
+    name of a file, short enough for the temporary name it is written to
+    first, under folders that exist or can be made (:func:`written`)."""
+    from ..output.files import TMP_SUFFIX, name_problem
+
     path = Path(path)
     if suffixes and path.suffix.lower() not in suffixes:
         raise BadInput(f"{option} {path}: give a file ending in {' or '.join(suffixes)}")
+    problem = name_problem(path, len(TMP_SUFFIX), "the temporary file it is written to first")
+    if problem:
+        raise BadInput(f"{option} {path}: {problem}")
     if path.is_dir():
         raise BadInput(f"{option} {path}: is a folder; give a file name")
-    parent = path.parent
-    if not parent.is_dir():
-        raise BadInput(f"{option} {path}: the folder {parent} does not exist")
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise BadInput(f"{option} {path}: the folder {parent} is not writable")
+    existing = path.parent
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise BadInput(f"{option} {path}: {existing} is a file, not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise BadInput(f"{option} {path}: the folder {existing} is not writable")
     return path
+
+
+@contextmanager
+def written(path, option):
+    """Around the write of file ``path`` (given by ``option``), made with
+    :func:`spinup_cli.output.files.new_file`: a write error is one line and
+    exit 3, an interrupt exit 130; either leaves nothing of the file."""
+    from ..output.files import is_disk_full, write_error
+
+    try:
+        with interruptible():
+            yield
+    except OSError as exc:
+        then = "free some space or choose another" if is_disk_full(exc) else "choose another"
+        say(f"{option} {path}: {write_error(exc)}; nothing was written: {then} {option}")
+        sys.exit(EXIT_INCOMPLETE)
+    except KeyboardInterrupt:
+        say(f"interrupted; {path} was not written")
+        sys.exit(EXIT_INTERRUPTED)
 
 
 def holds_sweep_results(path):
@@ -113,13 +154,6 @@ SET = click.option(
     help="Override a config key by its dotted name, the value as in TOML "
     "(repeatable), e.g. --set aircraft.mass=250000.0 --set model.vertical_load=static.",
 )
-
-
-def format_size(nbytes):
-    for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
-        if nbytes >= size:
-            return f"{nbytes / size:.3g} {unit}"
-    return f"{nbytes:.0f} B"
 
 
 def given_on_command_line(name):
