@@ -27,6 +27,10 @@ NOT_RUN = {
     "spinup sweep configs/large.toml --scheduler-file ~/scheduler.json": "machine-a's scheduler",
 }
 
+# Commands the README says exit 1 (their comment says so): a finished file
+# with failed landings in it.
+EXIT_ONE = ("spinup sensitivity configs/sensitivity.toml --force",)
+
 
 def readme_commands():
     """The shell commands of the README's ```sh and ```console blocks, in order,
@@ -77,6 +81,10 @@ def activated(folder):
 def test_the_readme_commands_run_as_written(tmp_path):
     commands = readme_commands()
     assert set(NOT_RUN) <= set(commands), set(NOT_RUN) - set(commands)
+    assert set(EXIT_ONE) <= set(commands), set(EXIT_ONE) - set(commands)
+    text = (ROOT / "README.md").read_text()
+    for command in EXIT_ONE:  # the README says so where it gives the command
+        assert "exit 1" in text.split(command, 1)[1].splitlines()[0], command
     activate = "source .venv/bin/activate"
     folder = made_run_folder(tmp_path)
     # A shell without spinup on its PATH, until the README puts it there.
@@ -97,7 +105,8 @@ def test_the_readme_commands_run_as_written(tmp_path):
             text=True,
             timeout=120,
         )
-        assert done.returncode == 0, (command, done.stdout[-2000:], done.stderr[-2000:])
+        expected = 1 if command in EXIT_ONE else 0
+        assert done.returncode == expected, (command, done.stdout[-2000:], done.stderr[-2000:])
         assert "Traceback" not in done.stderr and "Warning:" not in done.stderr, command
         if command == activate:
             env = activated(folder)

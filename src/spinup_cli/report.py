@@ -18,11 +18,14 @@ def _point(values):
     )
 
 
-def _counts_line(count, noun, failures, bottomed):
-    """E.g. "40 landings, 2 failed, 16 with the tire bottomed on its rim."."""
+def _counts_line(count, noun, failures, bottomed, strut=None):
+    """E.g. "40 landings, 2 failed, 16 with the tire bottomed on its rim."; the
+    landings whose strut went past its stroke too, where any did."""
     line = f"{counted(count, noun)}, {failures} failed"
     if bottomed is not None:
         line += f", {bottomed} with the tire bottomed on its rim (past the model's validity)"
+    if strut:
+        line += f", {strut} with the strut past its stroke (strut.stroke)"
     return line + "."
 
 
@@ -82,7 +85,11 @@ def summary_markdown(summary, title):
     units = summary["units"]
     if summary["kind"] == "grid":
         counts = _counts_line(
-            summary["points"], "point", summary["failures"], summary.get("tire_bottomed")
+            summary["points"],
+            "point",
+            summary["failures"],
+            summary.get("tire_bottomed"),
+            summary.get("strut_bottomed"),
         )
         lines += [counts, ""]
         lines += ["| column | min | at | max | at |", "|---|---|---|---|---|"]
@@ -104,7 +111,11 @@ def summary_markdown(summary, title):
             f"## {heading}",
             "",
             _counts_line(
-                entry["landings"], "landing", entry["failures"], entry.get("tire_bottomed")
+                entry["landings"],
+                "landing",
+                entry["failures"],
+                entry.get("tire_bottomed"),
+                entry.get("strut_bottomed"),
             ),
             "",
             "| column | n | mean | 95 % CI | sd | p5 | p50 | p95 | p99 |",

@@ -303,3 +303,23 @@ def test_readme_examples_make_the_result_files_they_read():
                 read += 1
                 assert any(_writes(earlier, path) for earlier in lines[:number]), line
     assert read >= 2  # the campaign's and the analysis's files, at least
+
+
+def test_a_summary_counts_the_struts_past_their_stroke(tmp_path):
+    from spinup_cli.config.load import parse_config
+    from spinup_cli.orchestration import sweep_to_file
+
+    config = parse_config(
+        '[aircraft]\npreset = "A320"\n[solver]\nduration = 0.5\n[campaign]\nlandings = 24\n'
+        '[campaign.inputs]\nsink_rate = { distribution = "uniform", min = 2.0, max = 4.0 }\n'
+        "[campaign.compare]\nslip_ratio = [1.0, 0.0]\n"
+    )
+    out = tmp_path / "c.parquet"
+    sweep_to_file(config, out)
+    frame = pd.read_parquet(out)
+    summary = summarize(out)
+    text = as_markdown(summary, "c")
+    for entry in summary["levels"]:
+        rows = frame[frame.slip_ratio == entry["level"]]
+        assert entry["strut_bottomed"] == int(rows.strut_bottomed.sum()) > 0
+        assert f"{entry['strut_bottomed']} with the strut past its stroke" in text

@@ -113,3 +113,10 @@ def test_a_tire_smaller_than_its_rim_is_refused_at_the_tire():
     with pytest.raises(ConfigError, match="must be larger than its rim") as caught:
         parse_config("[tire]\nradius = 0.2\n")
     assert caught.value.key == "tire.radius"
+
+
+def test_a_refusal_prints_a_value_as_people_write_it():
+    # The A380's rim, 23 in, is 0.2921 m: its float printed as 0.29209999999999997.
+    with pytest.raises(ConfigError) as refused:
+        parse_config('[aircraft]\npreset = "A388"\n[tire]\nradius = 0.25\n')
+    assert "(rim.radius = 0.2921 m)" in str(refused.value)

@@ -203,12 +203,16 @@ def test_resume_refuses_a_changed_preset(write_config, tmp_path, changed_presets
 
 
 def test_a_preset_under_a_config_that_writes_every_key_changes_nothing_but_is_recorded():
-    """docs/aircraft.md: --set aircraft.preset=B738 on configs/baseline.toml."""
+    """docs/aircraft.md: --set aircraft.preset=B738 on configs/baseline.toml:
+    no value of the landing changes; the stroke, which the paper does not
+    give, is the preset's."""
     text = (ROOT / "configs/baseline.toml").read_text()
     plain = parse_config(text)
     b738 = parse_config(text, overrides=["aircraft.preset=B738"])
     resolved = b738.resolved()
     assert resolved["aircraft"].pop("preset") == "B738"
     assert set(resolved.pop("presets")) == {"B738"}
+    stroke = presets.load("B738").parameters["strut.stroke"].value
+    assert resolved.pop("strut") == {"stroke": stroke}
     assert resolved == plain.resolved()  # every value, the name too
     assert b738.digest() != plain.digest()

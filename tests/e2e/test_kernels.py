@@ -203,3 +203,27 @@ def test_an_interrupted_compile_exits_130_and_stops_its_builds(tmp_path):
     assert "interrupted" in err
     time.sleep(0.5)
     assert not [pid for pid in builds if alive(pid)]
+
+
+def test_compile_says_each_kernel_as_its_build_finishes(monkeypatch):
+    """Each kernel's line comes as its build ends (build's on_built), not all
+    at the end: a build of minutes is not silent until the last one."""
+    from spinup_cli.solve.build import BuildReport
+
+    todo = kernels.ALL[:2]
+    heard = []
+
+    def fake_build(kernels_, processes=None, on_built=None):
+        assert on_built is not None, "compile must be told of each build as it ends"
+        for kernel in kernels_:
+            on_built(kernel, 1.5, 2**30)
+            heard.append(kernel)
+        return BuildReport(tuple((k, 1.5, 2**30) for k in kernels_), 3.0)
+
+    monkeypatch.setattr(kernels, "missing", lambda wanted, model: todo)
+    monkeypatch.setattr(build, "build", fake_build)
+    result = invoke("compile")
+    assert result.exit_code == 0, result.output
+    assert heard == list(todo)
+    for kernel in todo:
+        assert result.output.count(f"  {kernel}: 1.5 s, peak memory 1024 MiB") == 1

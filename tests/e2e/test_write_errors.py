@@ -3,6 +3,7 @@ nothing of the file is left, and what can be known before the run is exit 2."""
 
 import errno
 import os
+import re
 import resource
 import signal
 import subprocess
@@ -40,7 +41,7 @@ def test_a_history_the_system_refuses_keeps_the_summary_and_the_old_file(tmp_pat
     )
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 3, stderr
-    assert "status               ok" in stdout and "history" not in stdout
+    assert re.search(r"^status +ok$", stdout, re.M) and "history" not in stdout
     assert stderr.count("\n") == 1, stderr
     assert "File too large" in stderr and "nothing was written" in stderr
     assert out.read_text() == "an older history\n"
@@ -69,7 +70,7 @@ def test_a_history_on_a_full_disk_writes_nothing(tmp_path, monkeypatch):
     monkeypatch.setattr(pd.DataFrame, "to_parquet", fills_the_disk)
     result = invoke("run", "configs/baseline.toml", "--output", tmp_path / "h.parquet")
     assert result.exit_code == 3, result.output
-    assert "status               ok" in result.output and "the disk is full" in result.output
+    assert re.search(r"^status +ok$", result.output, re.M) and "the disk is full" in result.output
     assert list(tmp_path.iterdir()) == []
 
 

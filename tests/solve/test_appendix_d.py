@@ -10,11 +10,15 @@ the appendix's F_Hmax; else at t_s / 2 + (V_H - V_c) I / (n F_Vmax r_e^2),
 with the drag n F_Vmax (docs/model.md).
 """
 
+import json
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
+from conftest import ROOT
 from spinup_cli.config.errors import ConfigError
 from spinup_cli.config.load import parse_config
 from spinup_cli.solve.landing import run_landing
@@ -188,3 +192,17 @@ def test_a_wheel_pre_spun_to_the_ground_speed_needs_no_spin_up_drag(vertical_loa
     text = f'[model]\nvertical_load = "{vertical_load}"\nramp_load = 2.0e5\nramp_time = 0.06\n'
     row = run_landing(parse_config(text + "[solver]\nduration = 0.3\n"), slip_ratio=0.0).summary
     assert row["appendix_d_drag"] == 0.0
+
+
+def test_an_overflowing_friction_is_the_cap_and_warns_nothing():
+    # n = 1e308 overflowed the formula's product: numpy's RuntimeWarning
+    # leaked to stderr. The drag is then past any cap, and the cap it is.
+    done = subprocess.run(
+        [sys.executable, "-m", "spinup_cli", "run", "configs/baseline.toml", "--json",
+         "--set", "model.appendix_d_friction=1e308"],
+        capture_output=True, text=True, cwd=ROOT,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == ""
+    row = json.loads(done.stdout)
+    assert row["appendix_d_drag"] == 0.8 * row["peak_load"]

@@ -148,9 +148,10 @@ def _ratio_reason(relative, key, first):
     return None
 
 
-def _bottomed(rows):
-    """Rows whose tire bottomed (a failed landing's is false); None without the column."""
-    return int(rows["tire_bottomed"].sum()) if "tire_bottomed" in rows.columns else None
+def _bottomed(rows, column="tire_bottomed"):
+    """Rows whose tire (or, by ``column``, strut) bottomed (a failed landing's is
+    false); None without the column."""
+    return int(rows[column].sum()) if column in rows.columns else None
 
 
 def _sampled(frame):
@@ -214,6 +215,7 @@ def summarize(source: str | os.PathLike | pd.DataFrame) -> dict:
             "landings": int(rows["landing"].nunique()),
             "failures": int(len(rows) - len(good)),
             "tire_bottomed": _bottomed(rows),
+            "strut_bottomed": _bottomed(rows, "strut_bottomed"),
             "columns": {c: column_statistics(good[c]) for c in results},
         }
         wear = rows.set_index("landing")["wear"].where(ok[rows.index].to_numpy())
@@ -267,6 +269,7 @@ def _grid_summary(frame, ok, results, axes, units):
         "points": int(len(frame)),
         "failures": int((~ok).sum()),
         "tire_bottomed": _bottomed(frame),
+        "strut_bottomed": _bottomed(frame, "strut_bottomed"),
         "units": _units(units, results),
         "columns": columns,
     }

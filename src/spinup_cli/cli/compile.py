@@ -41,17 +41,19 @@ def compile_kernels(processes):
     click.echo(f"building {len(todo)} of {counted(len(ALL), 'kernel')} into {cache_root()}:")
     for kernel in todo:
         click.echo(f"  {kernel}")
+
+    def said(kernel, seconds, peak):
+        click.echo(f"  {kernel}: {seconds:.1f} s, peak memory {peak / 2**20:.0f} MiB")
+
     try:
         with interruptible():
-            report = build(todo, processes)
+            report = build(todo, processes, on_built=said)
     except KeyboardInterrupt:
         say("interrupted; kernels built so far are kept")
         sys.exit(EXIT_INTERRUPTED)
     except BuildFailed as exc:
         say(f"could not build a kernel: {exc}")
         sys.exit(EXIT_FAILED_POINTS)
-    for kernel, seconds, peak in report.built:
-        click.echo(f"  {kernel}: {seconds:.1f} s, peak memory {peak / 2**20:.0f} MiB")
     processes = min(len(report.built), processes or os.cpu_count() or 1)
     click.echo(
         f"built {counted(len(report.built), 'kernel')} in {report.wall_time:.1f} s, "

@@ -141,21 +141,21 @@ class Solver(_Table):
     def _steps(self):
         if self.min_step > self.max_step:
             raise ValueError(
-                f"min_step: {self.min_step} is larger than max_step ({self.max_step}); "
+                f"min_step: {self.min_step:.6g} is larger than max_step ({self.max_step:.6g}); "
                 "make min_step <= max_step"
             )
         if self.method == "fixed":
             if self.step > self.duration:
                 raise ValueError(
-                    f"step: the fixed step {self.step} s is longer than the duration "
-                    f"{self.duration} s; make step <= duration"
+                    f"step: the fixed step {self.step:.6g} s is longer than the duration "
+                    f"{self.duration:.6g} s; make step <= duration"
                 )
             needed, what = math.ceil(self.duration / self.step), "fixed steps of step"
         else:
             needed, what = math.ceil(self.duration / self.max_step), "steps of at most max_step"
         if needed > self.max_steps:
             raise ValueError(
-                f"duration: {self.duration} s needs {needed:.3g} {what}, more than "
+                f"duration: {self.duration:.6g} s needs {needed:.3g} {what}, more than "
                 f"max_steps ({self.max_steps}); shorten the duration, lengthen the step "
                 "or raise max_steps"
             )
@@ -270,8 +270,8 @@ class Config(_Table):
     def _physically_possible(self):
         if self.tire.radius <= self.rim.radius:
             raise ValueError(
-                f"tire.radius: the tire ({self.tire.radius} m) must be larger than its rim "
-                f"(rim.radius = {self.rim.radius} m)"
+                f"tire.radius: the tire ({self.tire.radius:.6g} m) must be larger than its rim "
+                f"(rim.radius = {self.rim.radius:.6g} m)"
             )
         load = gear.static_tire_load(
             self.aircraft.mass, self.aircraft.gravity, self.aircraft.main_gear_wheels

@@ -56,10 +56,12 @@ class BuildReport:
 _ORDER = ("per lane", "numbers", "one landing")
 
 
-def build(kernels=ALL, processes=None):
+def build(kernels=ALL, processes=None, on_built=None):
     """Build those of ``kernels`` that are not built yet, each in a spawned
     process of its own, at most ``processes`` (default: the CPU count) at a
     time. Raises :class:`BuildFailed`; an interrupt kills the builds.
+    ``on_built(kernel, seconds, peak_bytes)``, if given, is called as each
+    build finishes, so that a caller can say so at once.
 
     A process per kernel keeps each build's memory to one kernel's: numba
     holds every library it compiled until its process ends. Callees the
@@ -71,10 +73,10 @@ def build(kernels=ALL, processes=None):
     start = time.perf_counter()
     base = baseline_model()
     todo = sorted(missing(kernels, base), key=lambda k: _ORDER.index(k.layout))
-    built = _build_in_processes(todo, processes)
+    built = _build_in_processes(todo, processes, on_built)
     again = missing(todo, base)
     if again:
-        built += _build_in_processes(again, 1)
+        built += _build_in_processes(again, 1, on_built)
     left = missing(todo, base)
     if left:
         raise BuildFailed(
@@ -84,7 +86,7 @@ def build(kernels=ALL, processes=None):
     return BuildReport(built, time.perf_counter() - start)
 
 
-def _build_in_processes(todo, processes):
+def _build_in_processes(todo, processes, on_built=None):
     """``((kernel, s, peak bytes), ...)`` of ``todo``, each built in a process."""
     from concurrent.futures.process import BrokenProcessPool
 
@@ -113,6 +115,8 @@ def _build_in_processes(todo, processes):
                     kernel = futures[future]
                     try:
                         results[kernel] = future.result()
+                        if on_built is not None:
+                            on_built(kernel, *results[kernel])
                     except BrokenProcessPool:
                         raise BuildFailed(
                             f"{kernel}: its build process died (out of memory?); "

@@ -304,7 +304,9 @@ def certification_columns(out, values, radius, inertia, slip_ratio, speed):
     pre-spun to the ground speed (s0 = 0), which needs no spin-up.
     """
     load, rise_time = out["peak_load"], out["peak_load_time"]
-    with np.errstate(divide="ignore", invalid="ignore"):
+    # t_s = 0 divides by zero, and a huge n overflows: either drag is inf,
+    # which the cap then bounds.
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         ratio = out["peak_drag"] / load
         friction = values["model.appendix_d_friction"]
         drag = appendix_d_spin_up_drag(
