@@ -99,15 +99,18 @@ results/fig10.png: $(TABLES) configs/baseline.toml $(SOURCES) $(STAMP)
 # of the report's ranking (the report refuses a file run under another).
 CLOSEST := --set model.vertical_load=static
 SENSITIVITY := results/sensitivity_default.parquet results/sensitivity_closest.parquet
-# Exit 1 is a finished file with failed landings in it (eq. 2 at the ranges'
-# heavy corners puts the tire through its free radius): the report says how
-# many and what they take out of the indices.
-FAILED_OK := || test $$? -eq 1
+# Exit 1 with the file written is a finished analysis with failed landings in
+# it (eq. 2 at the ranges' heavy corners puts the tire through its free
+# radius): the report says how many and what they take out of the indices.
+# The old file goes first, so that a crash (also exit 1) leaves none.
+FAILED_OK = || { test $$? -eq 1 && test -f $@; }
 
 results/sensitivity_default.parquet: configs/sensitivity.toml $(SOURCES) $(STAMP)
+	rm -f $@
 	$(BIN)/spinup sensitivity $< --output $@ --force --quiet > /dev/null $(FAILED_OK)
 
 results/sensitivity_closest.parquet: configs/sensitivity.toml $(SOURCES) $(STAMP)
+	rm -f $@
 	$(BIN)/spinup sensitivity $< --output $@ --force --quiet $(CLOSEST) > /dev/null $(FAILED_OK)
 
 results/sensitivity.png: $(SENSITIVITY) $(SOURCES) $(STAMP)

@@ -362,6 +362,7 @@ STRUT_WORST_END = {
     "aircraft.gear_stiffness": min,
     "aircraft.gear_damping": min,
     "tire.vertical_stiffness": max,
+    "aircraft.main_gear_wheels": max,  # on the two-mass gear, a stiffer footing
     "strut.stroke": min,
 }
 
@@ -416,7 +417,8 @@ def corner_landing_warnings(config):
     that compresses the strut the most (:data:`STRUT_WORST_END`). Warned:
     a landing that fails (the tire through the runway, below its rim, the
     wheel turning backwards), and a strut past its stroke (strut.stroke).
-    None when the kernels it needs are not built (check says so)."""
+    None said when the kernels it needs are not built (the run-time estimate
+    says so)."""
     from .execution.chunks import load_kernels
     from .solve.kernels import missing, needed
     from .solve.model import WORST_END

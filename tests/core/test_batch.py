@@ -97,6 +97,34 @@ def test_lanes_match_the_one_landing_kernel_to_the_bit(width, model):
     assert len(steps) > 10
 
 
+def test_stiff_bristle_lanes_match_the_one_landing_kernel_to_the_bit():
+    # sigma0 = 1000: the bristle row's atol is atol / sigma0, and the bound of
+    # the stick oscillation, not max_step, sets the adaptive step.
+    n = 24
+    model = "[friction]\nsigma0 = 1000.0\n"
+    p, solvers, which, speeds, sinks, omega0s, real, ints = mixed_batch(n, 11, 8, model)
+    for k in range(n):
+        ref_real, ref_counts = single(p, solvers[which[k]], speeds[k], sinks[k], omega0s[k])
+        assert np.array_equal(real[k], ref_real, equal_nan=True), k
+        assert np.array_equal(ints[k], ref_counts), k
+
+
+def test_a_sigma0_axis_matches_one_landing_at_a_time_to_the_bit():
+    # Each lane's own sigma0, so each its own bristle atol and stick bound.
+    from spinup_cli.solve.landing import run_landing
+
+    text = '[sweep]\nslip_ratio = [1.0, 0.3]\n"friction.sigma0" = [1.0, 300.0]\n'
+    config = parse_config(text + "[solver]\nduration = 0.3\n")
+    problem, grid = Problem.from_config(config), Grid.from_config(config)
+    rows = solve_points(problem, grid.points())
+    for i in range(grid.size):
+        sigma0 = float(rows["friction.sigma0"][i])
+        one = parse_config(f"[friction]\nsigma0 = {sigma0!r}\n[solver]\nduration = 0.3\n")
+        summary = run_landing(one, slip_ratio=rows["slip_ratio"][i]).summary
+        for name in ("wear", "spinup_time", "peak_drag", "steps", "peak_strut_compression"):
+            assert summary[name] == rows[name][i], (i, name)
+
+
 def test_sweep_output_does_not_depend_on_width():
     config = parse_config(
         "[sweep]\nslip_ratio = { start = 0.0, stop = 1.0, num = 7 }\n"

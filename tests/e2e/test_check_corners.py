@@ -65,8 +65,12 @@ def test_a_tolerance_coarser_than_a_state_is_warned(write_config):
     assert "gives the strut's static compression m g / k an absolute tolerance of 1 m" in (
         result.stderr
     )
-    assert "the bristle deflection mu_C / sigma0" in result.stderr
-    # The bristle's is atol / sigma0: at sigma0 = 1000 the same atol holds it.
-    stiff = invoke("check", write_config("[solver]\natol = 0.1\n[friction]\nsigma0 = 1000.0\n"))
-    assert "bristle" not in stiff.stderr
+    assert "the bristle deflection mu_C / sigma0 an absolute tolerance of 1 m" in result.stderr
+    # The bristle's absolute tolerance is atol / sigma0, a thousandth of it at
+    # sigma0 = 1000, beside a size a thousandth too.
+    stiff = invoke("check", write_config("[solver]\natol = 1.0\n[friction]\nsigma0 = 1000.0\n"))
+    assert (
+        "the bristle deflection mu_C / sigma0 an absolute tolerance of 0.001 m, coarser than "
+        "its size of 0.0005 m"
+    ) in stiff.stderr
     assert "tolerance" not in invoke("check", write_config("")).stderr

@@ -24,8 +24,8 @@ from .control import (
     stick_binds,
     tally,
 )
-from .dopri import accept, begin, record_events, strut_stroke, write_results
-from .events import peak_step, peak_values, spinup_crossed, strut_turns
+from .dopri import accept, begin, node_extremes, record_events, step_events, write_results
+from .events import peak_values
 from .lanes import lane_model, lane_storage, store_lane
 from .layout import (
     ACCEPT,
@@ -41,12 +41,11 @@ from .layout import (
     PEAK_STROKE,
     REJECT,
     REJECTED,
-    SPINUP_TIME,
     STATS,
     STATUS,
     STEPS,
 )
-from .rhs import OMEGA, ONE_MASS, TWO_MASS, state_rows, two_mass
+from .rhs import ONE_MASS, TWO_MASS, state_rows, two_mass
 from .stages import attempt_lanes
 from .tableau import SOLUTION
 from .types import METHOD_FIXED, STATUS_MAX_STEPS, SolverSettings
@@ -95,12 +94,7 @@ def take_plain_steps(
         # max_step bounds the step unless the stick's does (control.step_limit).
         free = ~stick_binds(lane_max_step[lane], obs[OBS_LOAD, lane], lane_model(P, lane))
         grows = (~retried[lane]) & free & reaches_max_step(err[lane], h[lane], lane_max_step[lane])
-        crossing = spinup_crossed(
-            stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane]
-        )
-        peaked = peak_step(obs, lane, stats) | strut_turns(
-            strut_stroke(Y, lane, unsprung)[1], strut_stroke(Y_new, lane, unsprung)[1]
-        )
+        crossing, peaked, turns = step_events(Y, Y_new, obs, lane, stats, unsprung)
         spent = counts[STEPS, lane] + 1  # with this step
         budget = ~out_of_steps(spent, counts[REJECTED, lane], lane_max_steps[lane])
         plain[lane] = (
@@ -109,6 +103,7 @@ def take_plain_steps(
             & math.isfinite(check[lane])
             & (~crossing)
             & (~peaked)
+            & (~turns)
             & ((fixed & (err[lane] <= 1.0)) | ((~fixed) & grows))
             & budget
         )
@@ -116,8 +111,7 @@ def take_plain_steps(
     for lane in range(lanes):
         # What dopri.accept folds in: the node's compression and wheel speed.
         take = plain[lane]
-        stroke = max(stats[PEAK_STROKE, lane], strut_stroke(Y_new, lane, unsprung)[0])
-        least = min(stats[LEAST_WHEEL_SPEED, lane], Y_new[OMEGA, lane])
+        stroke, least = node_extremes(Y_new, lane, stats, unsprung)
         stats[PEAK_STROKE, lane] = stroke if take else stats[PEAK_STROKE, lane]
         stats[LEAST_WHEEL_SPEED, lane] = least if take else stats[LEAST_WHEEL_SPEED, lane]
     for i in range(rows):

@@ -139,8 +139,9 @@ def divided_error_norm(Y, Y_new, K, h, atol, rtol, bristle_atol, lane, rows):
 
 
 # Steps per period of the bristles' stick oscillation (stick_step): at ten,
-# the dense output across the stick's kink keeps the peaks to 1e-3 of the
-# closed form of docs/model.md's Appendix D case.
+# the dense output across the stick's kink keeps the peak drag of
+# docs/model.md's Appendix D case to 0.4 % of its closed form (1 ms steps
+# overshot it by 3 %).
 STICK_STEPS = 10.0
 
 
@@ -160,7 +161,7 @@ def stick_step(load, p):
 def step_limit(max_step, load, p):
     """The adaptive step's bound [s]: [solver] max_step, or :func:`stick_step`
     where it binds (:func:`stick_binds`, the one test every pass makes)."""
-    return stick_step(load, p) if stick_binds(max_step, load, p) else max_step
+    return min(stick_step(load, p), max_step) if stick_binds(max_step, load, p) else max_step
 
 
 @inline

@@ -125,6 +125,15 @@ def strut_stroke(Y, lane, unsprung):
 
 
 @inline
+def node_extremes(Y_new, lane, stats, unsprung):
+    """``(largest strut compression [m], least wheel speed [rad/s])`` with the
+    lane's new node ``Y_new`` folded in: what accepting its step keeps (here
+    and in batch.take_plain_steps, which selects them lane by lane)."""
+    stroke = max(stats[PEAK_STROKE, lane], strut_stroke(Y_new, lane, unsprung)[0])
+    return stroke, min(stats[LEAST_WHEEL_SPEED, lane], Y_new[OMEGA, lane])
+
+
+@inline
 def accept(Y, Y_new, K, obs, lane, stats, counts, unsprung):
     """Take the lane's step: ``Y = Y_new``, and its end the lane's last node.
 
@@ -136,23 +145,34 @@ def accept(Y, Y_new, K, obs, lane, stats, counts, unsprung):
     """
     counts[STEPS, lane] += 1
     last_node(obs, lane, stats)
-    stroke = strut_stroke(Y_new, lane, unsprung)[0]
-    stats[PEAK_STROKE, lane] = max(stats[PEAK_STROKE, lane], stroke)
-    stats[LEAST_WHEEL_SPEED, lane] = min(stats[LEAST_WHEEL_SPEED, lane], Y_new[OMEGA, lane])
+    stroke, least = node_extremes(Y_new, lane, stats, unsprung)
+    stats[PEAK_STROKE, lane] = stroke
+    stats[LEAST_WHEEL_SPEED, lane] = least
     for i in range(Y.shape[0]):
         Y[i, lane] = Y_new[i, lane]
         K[0, i, lane] = K[SOLUTION, i, lane]
 
 
 @inline
+def step_events(Y, Y_new, obs, lane, stats, unsprung):
+    """``(spin-up, peaks, strut's turn)``: whether the lane's step from ``Y``
+    to ``Y_new`` may hold each event (core.events), the one test both the
+    scalar pass (:func:`record_events`) and batch's plain pass make."""
+    crossing = spinup_crossed(stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane])
+    turns = strut_turns(strut_stroke(Y, lane, unsprung)[1], strut_stroke(Y_new, lane, unsprung)[1])
+    return crossing, peak_step(obs, lane, stats), turns
+
+
+@inline
 def record_events(Y, Y_new, K, obs, lane, t, h, speed, p, stats, unsprung):
     """Locate what the lane's accepted step holds, before :func:`accept`: the
     spin-up, the peaks and the strut's largest compression (core.events)."""
-    if spinup_crossed(stats[SPINUP_TIME, lane], stats[LAST_SLIP, lane], obs[OBS_SLIP, lane]):
+    crossing, peaked, turns = step_events(Y, Y_new, obs, lane, stats, unsprung)
+    if crossing:
         record_spinup(Y, K, lane, t, h, speed, p, stats, unsprung)
-    if peak_step(obs, lane, stats):
+    if peaked:
         record_peaks(Y, K, obs, lane, t, h, speed, p, stats, unsprung)
-    if strut_turns(strut_stroke(Y, lane, unsprung)[1], strut_stroke(Y_new, lane, unsprung)[1]):
+    if turns:
         record_stroke(Y, K, lane, h, speed, p, stats, unsprung)
 
 
@@ -193,9 +213,8 @@ def record_row(history, row, t, Y, speed, p, unsprung):
     history[row, 6] = radius
     history[row, 7] = Y[WEAR, 0]
     # The strut's own compression: of the aircraft against the unsprung mass
-    # (rows zero but under vertical_load = "tire").
-    history[row, 8] = Y[0, 0] - zu
-    history[row, 9] = Y[1, 0] - zudot
+    # on the two-mass gear.
+    history[row, 8], history[row, 9] = strut_stroke(Y, 0, unsprung)
     history[row, 10] = Y[3, 0]
     history[row, 11] = friction_power(mu * load, vr)
     history[row, 12] = load * (1.0 / p.tire_stiffness)  # δ = F_R / k_t (eq. 5)

@@ -1,7 +1,7 @@
 """The rows of the per-lane arrays the step loops share: results, counts, observations.
 
 ``stats[row, lane]`` holds a landing's results (rows below
-:data:`REPORTED`) and the bookkeeping of its peaks; ``counts[row, lane]``
+rows 0-7, what dopri.write_results reports) and the bookkeeping of its peaks; ``counts[row, lane]``
 its steps, rejected steps and status; ``obs[row, lane]`` what the last
 evaluation of the right-hand side saw at the step's end.
 """
@@ -23,7 +23,6 @@ ACCEPT, REJECT, FAIL = 0, 1, 2
 PEAK_LOAD, PEAK_FRICTION, PEAK_DRAG = 0, 1, 2
 SPINUP_TIME, PEAK_DRAG_TIME, PEAK_LOAD_TIME = 3, 4, 5
 PEAK_STROKE, LEAST_WHEEL_SPEED = 6, 7
-REPORTED = 8  # rows 0-7 are results; the rest is bookkeeping
 LAST_LOAD, LAST_FRICTION, LAST_DRAG = 8, 9, 10
 LAST_SLIP = 11
 PEAKED = 3

@@ -26,7 +26,8 @@ STATUS_NONFINITE = 2
 STATUS_MAX_STEPS = 3
 STATUS_FIXED_STEP_ERROR = 4
 # A landing the kernel integrated but the model cannot stand for (judged from
-# its results by solve.points, docs/output.md "Status"): never ok.
+# its results by solve.points; docs/model.md, "Where the model stops being
+# valid"): never ok.
 STATUS_THROUGH_TIRE = 5
 STATUS_BELOW_RIM = 6
 STATUS_WHEEL_BACKWARDS = 7

@@ -110,8 +110,9 @@ def sensitivity_case(frame):
 
     frame: its file, as output.reader.read_frame gives it (its metadata in attrs).
     Returns the switches it ran under, its indices per output (static wheel,
-    pre-spun wheel, their ratio), whether the pre-spun wheel skids at all,
-    and the spread of the pre-spun to static ratio over the sample.
+    pre-spun wheel, their ratio), why its failed rows failed, whether the
+    pre-spun wheel skids at all, and the spread of the pre-spun to static
+    ratio over the sample.
     """
     metadata = frame.attrs["spinup"]
     indices = json.loads(metadata["sensitivity"])
@@ -119,8 +120,11 @@ def sensitivity_case(frame):
     static = frame.loc[frame["slip_ratio"] == 1.0, "wear"].to_numpy()
     prespun = frame.loc[frame["slip_ratio"] == 0.0, "wear"].to_numpy()
     ratio = prespun / static
+    failed = frame.loc[frame["status"] != "ok", "status"]
     return {
         "switches": {key: model[key] for key in SWITCHES},
+        # Why landings failed, each status's first clause -> its rows, most first.
+        "failures": failed.str.split(":").str[0].value_counts().to_dict(),
         "indices": indices,
         "outputs": dict(zip(SENSITIVITY_OUTPUTS, indices["results"], strict=True)),
         "skids": bool(np.nanmax(prespun) > ROUNDING * np.nanmean(static)),

@@ -406,13 +406,12 @@ def _failures_sentence(name, case):
     if not failed:
         return ""
     kept = min(entry["groups"] for entry in indices["results"])
+    why = "; ".join(f"{rows} rows: {reason}" for reason, rows in case["failures"].items())
     return (
         f" Under the {name} switches {failed} of the {indices['landings']} sampled landings "
-        "fail at one slip or both, their tire "
-        f"deflected past its free radius at the ranges' heavy corners (docs/model.md, "
-        f'"Where the model stops being valid"): {indices["samples"] - kept} of the '
-        f"{indices['samples']} groups are left out, so the indices describe the landings the "
-        "model can stand for."
+        f'fail at one slip or both ({why}; docs/model.md, "Where the model stops being '
+        f'valid"): {indices["samples"] - kept} of the {indices["samples"]} groups are left '
+        "out, so the indices describe the landings the model can stand for."
     )
 
 

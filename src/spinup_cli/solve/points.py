@@ -208,9 +208,9 @@ def solve_points(problem, points, width=None, abort=None):
 
 def judge_validity(values, real, ints):
     """Fail, in ``ints``' status column, each integrated landing the model
-    cannot stand for (docs/output.md, "Status"): its tire deflected past its
-    free radius, its rolling radius below the rim, or its wheel turned
-    backwards. A deflection past the section alone (the tire on its rim) is
+    cannot stand for (docs/model.md, "Where the model stops being valid"):
+    its tire deflected past its free radius, its rolling radius below the
+    rim, or its wheel turned backwards. A deflection past the section alone (the tire on its rim) is
     ``tire_bottomed``, not a failure: the paper's eq. 2 does it at every
     Table 3 point.
 
