@@ -132,7 +132,7 @@ BAD_CONFIGS = [
     ("[sweep]\nslip_ratio = { start = 0, stop = 1 }\n", "sweep.slip_ratio", ":2:"),
     ("[sweep]\nsink_rate = -2.0\n", "sweep.sink_rate", ":2:"),
     ("[landing\nslip_ratio = 1\n", "not valid TOML", ""),
-    # Issue 13: values that passed validation and then ran for ever, or gave nonsense.
+    # Values that would pass a looser validation and then run for ever, or give nonsense.
     ("[aircraft]\nmass = inf\n", "aircraft.mass", ":2:"),
     ("[friction]\nsigma0 = nan\n", "friction.sigma0", ":2:"),
     ("[solver]\nduration = inf\n", "solver.duration", ":2:"),

@@ -178,13 +178,10 @@ def _entry(value, unit, method, *sources):
     return Entry(value, unit, f"derived: {method} (from {', '.join(sources)})", derived=True)
 
 
-def _derive(v):
-    """The config parameters and design values of a preset's inputs ``v``
-    (input name -> SI value), by the methods of docs/aircraft.md."""
-    m, n, g = v["landing_mass"], v["main_gear_wheels"], v["gravity"]
-    static = static_tire_load(m, g, n)  # m g / n [N]
-    diameter, width, rim = size_designation(v["tire_size"])
-    radius = methods.free_radius(v["outside_diameter"], v.get("outside_diameter_min"))
+def _rated_deflection(v, radius, rim):
+    """``(δ_r [m], how)``: the tire's rated deflection from the preset's inputs
+    ``v``, its free radius and rim diameter [m], and the method's words and
+    sources (docs/aircraft.md)."""
     if "static_loaded_radius" in v:
         deflection = radius - v["static_loaded_radius"]
         deflection_how = (
@@ -205,7 +202,32 @@ def _derive(v):
             "flange_height",
             share,
         )
-    k_tire = methods.tire_vertical_stiffness(v["rated_load"], deflection)
+    return deflection, deflection_how
+
+
+# How the equivalent strut and the tire's mass are derived, and from what.
+_STRUT_METHOD = (
+    "equivalent linear strut",
+    "landing_mass",
+    "aircraft.unsprung_mass",
+    "tire.vertical_stiffness",
+    "design_sink_rate",
+    "strut.stroke",
+)
+_SIMILARITY_METHOD = (
+    "mass by envelope volume from the reference tire",
+    "tire_size",
+    "reference_tire_mass",
+    "reference_tire_size",
+    "reference_rim_diameter",
+)
+
+
+def _masses(v, diameter, width, rim):
+    """``(tire, wheel, unsprung [kg])`` of a preset's inputs ``v`` and its tire
+    size's outside diameter, width and rim diameter [m]: the tire by
+    similarity to the reference tire, the wheel and brake by their ratios,
+    the unsprung mass of all main-gear wheels (docs/aircraft.md)."""
     ref_d, ref_w, _ = size_designation(v["reference_tire_size"])
     reference = {
         "mass": v["reference_tire_mass"],
@@ -216,7 +238,16 @@ def _derive(v):
     tire_mass = methods.tire_mass_by_similarity(diameter, width, rim, reference)
     wheel_mass = tire_mass * v["wheel_to_tire_mass"]
     brake_mass = wheel_mass * v["brake_to_wheel_mass"]
-    unsprung = methods.unsprung_mass(n, tire_mass, wheel_mass, brake_mass)
+    unsprung = methods.unsprung_mass(v["main_gear_wheels"], tire_mass, wheel_mass, brake_mass)
+    return tire_mass, wheel_mass, unsprung
+
+
+def _gear(v, static, k_tire, unsprung):
+    """``(stroke [m], energy-balance factor [-], (k [N/m], c [N s/m]), design
+    load factor [-])`` of a preset's inputs ``v``, static load per tire [N],
+    tire stiffness [N/m] and unsprung mass [kg]: Currey's stroke, and the
+    equivalent linear strut designed to it on the two-mass gear."""
+    m, n, g = v["landing_mass"], v["main_gear_wheels"], v["gravity"]
     sink, eta, factor = v["design_sink_rate"], v["shock_absorber_efficiency"], v["reaction_factor"]
     tire_at_factor = factor * static / k_tire
     stroke = methods.currey_stroke(sink, g, eta, factor, v["tire_efficiency"], tire_at_factor)
@@ -226,28 +257,27 @@ def _derive(v):
     )
     k_gear, c_gear = methods.equivalent_strut(m, unsprung, n * k_tire, sink, g, stroke)
     design_factor = methods.two_mass_drop(m, unsprung, n * k_tire, k_gear, c_gear, sink, g)[1]
+    return stroke, energy_factor, (k_gear, c_gear), design_factor
+
+
+def _derive(v):
+    """The config parameters and design values of a preset's inputs ``v``
+    (input name -> SI value), by the methods of docs/aircraft.md."""
+    m, n, g = v["landing_mass"], v["main_gear_wheels"], v["gravity"]
+    static = static_tire_load(m, g, n)  # m g / n [N]
+    diameter, width, rim = size_designation(v["tire_size"])
+    radius = methods.free_radius(v["outside_diameter"], v.get("outside_diameter_min"))
+    deflection, deflection_how = _rated_deflection(v, radius, rim)
+    k_tire = methods.tire_vertical_stiffness(v["rated_load"], deflection)
+    tire_mass, wheel_mass, unsprung = _masses(v, diameter, width, rim)
+    stroke, energy_factor, (k_gear, c_gear), design_factor = _gear(v, static, k_tire, unsprung)
     inertia = wheel_inertia(tire_mass, radius, wheel_mass, rim / 2.0)
-    strut = (
-        "equivalent linear strut",
-        "landing_mass",
-        "aircraft.unsprung_mass",
-        "tire.vertical_stiffness",
-        "design_sink_rate",
-        "strut.stroke",
-    )
-    similarity = (
-        "mass by envelope volume from the reference tire",
-        "tire_size",
-        "reference_tire_mass",
-        "reference_tire_size",
-        "reference_rim_diameter",
-    )
     parameters = {
         "aircraft.mass": v["landing_mass"],
         "aircraft.main_gear_wheels": v["main_gear_wheels"],
         "aircraft.gravity": v["gravity"],
-        "aircraft.gear_stiffness": _entry(k_gear, "N/m", *strut),
-        "aircraft.gear_damping": _entry(c_gear, "N s/m", *strut),
+        "aircraft.gear_stiffness": _entry(k_gear, "N/m", *_STRUT_METHOD),
+        "aircraft.gear_damping": _entry(c_gear, "N s/m", *_STRUT_METHOD),
         "aircraft.unsprung_mass": _entry(
             unsprung,
             "kg",
@@ -274,7 +304,7 @@ def _derive(v):
             "outside_diameter",
             *(["outside_diameter_min"] if "outside_diameter_min" in v else []),
         ),
-        "tire.mass": _entry(tire_mass, "kg", *similarity),
+        "tire.mass": _entry(tire_mass, "kg", *_SIMILARITY_METHOD),
         "tire.vertical_stiffness": _entry(
             k_tire, "N/m", "secant stiffness to the rated point", "rated_load", "rated_deflection"
         ),
@@ -300,7 +330,21 @@ def _derive(v):
             "(eq. 2 would load the tire with the damper's whole force at touchdown)",
         ),
     }
-    design = {
+    design = _design(
+        m, static, k_tire, radius, rim, (deflection, deflection_how),
+        design_factor, energy_factor, (k_gear, c_gear),
+    )  # fmt: skip
+    return parameters, design
+
+
+def _design(m, static, k_tire, radius, rim, rated, design_factor, energy_factor, strut):
+    """The design values a preset's derivation states: landing mass ``m`` [kg],
+    static load [N], tire stiffness [N/m], free radius and rim diameter [m],
+    ``rated`` (δ_r [m], how), the two load factors [-] and ``strut`` (k [N/m],
+    c [N s/m])."""
+    deflection, deflection_how = rated
+    k_gear, c_gear = strut
+    return {
         "rated_deflection": _entry(deflection, "m", *deflection_how),
         "static_deflection": _entry(
             static / k_tire,
@@ -346,7 +390,6 @@ def _derive(v):
             "rim.radius",
         ),
     }
-    return parameters, design
 
 
 @functools.cache

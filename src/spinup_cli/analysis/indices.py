@@ -53,6 +53,38 @@ def _targets(spec):
     return targets
 
 
+def _left_out_reason(ok, y):
+    """Why groups are left out: the landings that failed, and those whose output is NaN."""
+    failed = int((~ok).sum())
+    nan = int((ok & ~np.isfinite(y)).sum())
+    parts = []
+    if failed:
+        parts.append(f"{counted(failed, 'landing')} failed")
+    if nan:
+        parts.append(f"{counted(nan, 'landing')} {'gives' if nan == 1 else 'give'} no finite value")
+    return ", ".join(parts)
+
+
+def _salib_indices(spec, problem, inputs, y):
+    """SALib's analysis of the kept rows: ``inputs`` (Morris's trajectories) and outputs ``y``."""
+    from SALib.analyze import morris, sobol
+
+    with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
+        warnings.simplefilter("ignore")  # a constant output: NaN indices, said by analyze
+        if spec.method == "sobol":
+            # A Generator, not the int: SALib's Sobol' analysis reads a seed of
+            # 0 as none and draws its bootstrap from the global state.
+            # default_rng(seed) passes through it unchanged.
+            return sobol.analyze(
+                problem, y, calc_second_order=False, num_resamples=RESAMPLES,
+                conf_level=CONFIDENCE, seed=np.random.default_rng(spec.seed),
+            )  # fmt: skip
+        return morris.analyze(
+            problem, inputs, y, num_resamples=RESAMPLES,
+            conf_level=CONFIDENCE, num_levels=spec.levels, seed=spec.seed,
+        )  # fmt: skip
+
+
 def analyze(frame, spec):
     """The indices of every output, from an analysis's rows (a DataFrame in file order).
 
@@ -62,8 +94,6 @@ def analyze(frame, spec):
     ranked by ST (Morris: mu*), with a warning for every group left out.
     """
     require_salib()
-    from SALib.analyze import morris, sobol
-
     levels = len(spec.compare[1]) if spec.compare else 1
     rows = spec.landings * levels
     if len(frame) != rows:
@@ -83,21 +113,9 @@ def analyze(frame, spec):
         entry = {"label": label, "output": output, "groups": kept, "warnings": []}
         left = spec.samples - kept
         if left:
-            failed = int((~ok).sum())
-            nan = int((ok & ~np.isfinite(y)).sum())
-            why = ", ".join(
-                part
-                for part in (
-                    f"{counted(failed, 'landing')} failed" if failed else "",
-                    f"{counted(nan, 'landing')} {'gives' if nan == 1 else 'give'} no finite value"
-                    if nan
-                    else "",
-                )
-                if part
-            )
             entry["warnings"].append(
-                f"{label}: {why}; their {left} of {spec.samples} {unit} are left out of "
-                "the analysis"
+                f"{label}: {_left_out_reason(ok, y)}; their {left} of {spec.samples} {unit} "
+                "are left out of the analysis"
             )
         names = INDICES[spec.method]
         if kept < 2:
@@ -105,21 +123,7 @@ def analyze(frame, spec):
             indices = {name: dict.fromkeys(names, math.nan) for name in spec.inputs}
         else:
             keep = np.repeat(usable, spec.group)
-            with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
-                warnings.simplefilter("ignore")  # a constant output: NaN indices, said below
-                if spec.method == "sobol":
-                    # A Generator, not the int: SALib's Sobol' analysis reads a
-                    # seed of 0 as none and draws its bootstrap from the global
-                    # state. default_rng(seed) passes through it unchanged.
-                    found = sobol.analyze(
-                        problem, y[keep], calc_second_order=False, num_resamples=RESAMPLES,
-                        conf_level=CONFIDENCE, seed=np.random.default_rng(spec.seed),
-                    )  # fmt: skip
-                else:
-                    found = morris.analyze(
-                        problem, inputs[keep], y[keep], num_resamples=RESAMPLES,
-                        conf_level=CONFIDENCE, num_levels=spec.levels, seed=spec.seed,
-                    )  # fmt: skip
+            found = _salib_indices(spec, problem, inputs[keep], y[keep])
             indices = {
                 name: {index: float(found[index][j]) for index in names}
                 for j, name in enumerate(spec.inputs)

@@ -58,34 +58,7 @@ def check(config_path, overrides, points):
 
     config = load_config_or_exit(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))
-    # What a campaign or an analysis varies is not read from its table: say so.
-    roles = {}
-    if config.sampled is not None:
-        kind = "[campaign]" if config.campaign is not None else "[sensitivity]"
-        roles = {name: f"an input of {kind}" for name in config.sampled.inputs}
-        if config.sampled.compare:
-            roles[config.sampled.compare[0]] = f"the compare key of {kind}"
-    # What a preset chooses beyond the aircraft: the gear it lands on.
-    preset_given = {}
-    if config.presets_used() and "model.vertical_load" not in config.preset_overridden:
-        preset_given["model.vertical_load"] = (
-            "the presets' gear: the two-mass gear their struts are designed on (docs/aircraft.md)"
-        )
-    for table, values in config.resolved().items():
-        if table in ("sweep", "grid_order"):
-            continue
-        click.echo(f"[{table}]")
-        for key, value in values.items():
-            if f"{table}.{key}" in config.parameter_axes:
-                click.echo(f"  # {key}: a parameter axis of [sweep]")
-            elif f"{table}.{key}" in roles:
-                click.echo(f"  # {key}: {roles[f'{table}.{key}']}")
-            elif value is None:
-                click.echo(f"  # {key}: not set")
-            elif f"{table}.{key}" in preset_given:
-                click.echo(f"  {key} = {_toml_value(value)}  # {preset_given[f'{table}.{key}']}")
-            else:
-                click.echo(f"  {key} = {_toml_value(value)}")
+    _echo_resolved(config)
     point, where = derived_point(config)
     click.echo(f"[derived] {where}: {point_text(point)}")
     for key, value in derived_values(config_at_point(config, point)).items():
@@ -126,6 +99,39 @@ def check(config_path, overrides, points):
             say(f"warning: {warning}")
         if find_spec("SALib") is None:
             say(f"warning: SALib is not installed; spinup sensitivity needs it: {INSTALL}")
+
+
+def _echo_resolved(config):
+    """Every resolved parameter as TOML, a table at a time, saying which a
+    grid's axes, a campaign's or an analysis's inputs, or a preset choose."""
+    # What a campaign or an analysis varies is not read from its table: say so.
+    roles = {}
+    if config.sampled is not None:
+        kind = "[campaign]" if config.campaign is not None else "[sensitivity]"
+        roles = {name: f"an input of {kind}" for name in config.sampled.inputs}
+        if config.sampled.compare:
+            roles[config.sampled.compare[0]] = f"the compare key of {kind}"
+    # What a preset chooses beyond the aircraft: the gear it lands on.
+    preset_given = {}
+    if config.presets_used() and "model.vertical_load" not in config.preset_overridden:
+        preset_given["model.vertical_load"] = (
+            "the presets' gear: the two-mass gear their struts are designed on (docs/aircraft.md)"
+        )
+    for table, values in config.resolved().items():
+        if table in ("sweep", "grid_order"):
+            continue
+        click.echo(f"[{table}]")
+        for key, value in values.items():
+            if f"{table}.{key}" in config.parameter_axes:
+                click.echo(f"  # {key}: a parameter axis of [sweep]")
+            elif f"{table}.{key}" in roles:
+                click.echo(f"  # {key}: {roles[f'{table}.{key}']}")
+            elif value is None:
+                click.echo(f"  # {key}: not set")
+            elif f"{table}.{key}" in preset_given:
+                click.echo(f"  {key} = {_toml_value(value)}  # {preset_given[f'{table}.{key}']}")
+            else:
+                click.echo(f"  {key} = {_toml_value(value)}")
 
 
 def _echo_points(grid, points):

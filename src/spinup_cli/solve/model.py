@@ -95,14 +95,14 @@ def tire_deflection(load, values):
     return load / values["tire.vertical_stiffness"]
 
 
-def least_rolling_radius(peak_load, values):
+def least_rolling_radius(peak_load, values, static_radius):
     """The least rolling radius r_e [m] of landings whose largest load per tire
     is ``peak_load`` [N]: eq. 8's ``R - δ/3`` at it under ``rolling_radius =
-    "dynamic"``, the static rolling radius under ``"static"``."""
+    "dynamic"``, ``static_radius`` [m] (:func:`static_values`) under ``"static"``."""
     compliance = tire.rolling_compliance(values["tire.vertical_stiffness"])
     dynamic = tire.rolling_radius(peak_load, values["tire.radius"], compliance)
     fixed = np.asarray(values["model.rolling_radius"]) == "static"
-    return np.where(fixed, static_values(values)[1], dynamic)
+    return np.where(fixed, static_radius, dynamic)
 
 
 # Which end of a parameter axis loads the tire hardest against its section.

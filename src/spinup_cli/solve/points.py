@@ -206,7 +206,7 @@ def solve_points(problem, points, width=None, abort=None):
     return output_columns_of(problem, points, values, omega0, real, ints)
 
 
-def judge_validity(values, real, ints):
+def judge_validity(values, static_radius, real, ints):
     """Fail, in ``ints``' status column, each integrated landing the model
     cannot stand for (docs/model.md, "Where the model stops being valid"):
     its tire deflected past its free radius, its rolling radius below the
@@ -217,6 +217,7 @@ def judge_validity(values, real, ints):
     The largest deflection is the peak load's (eqs. 3-8, the two-mass gear's
     F_R = k_t z_u alike) and the least rolling radius with it (eq. 8); the
     wheel's least speed is the kernel's, at its accepted steps.
+    static_radius: the points' static rolling radius [m] (model.static_values).
     """
     out = dict(zip(REAL_OUTPUTS, real.T, strict=True))
     ok = ints[:, 2] == STATUS_OK
@@ -227,7 +228,8 @@ def judge_validity(values, real, ints):
                 STATUS_THROUGH_TIRE,
             ),
             (
-                least_rolling_radius(out["peak_load"], values) < values["rim.radius"],
+                least_rolling_radius(out["peak_load"], values, static_radius)
+                < values["rim.radius"],
                 STATUS_BELOW_RIM,
             ),
             (out["least_wheel_speed"] < 0.0, STATUS_WHEEL_BACKWARDS),
@@ -239,7 +241,8 @@ def judge_validity(values, real, ints):
 
 
 def output_columns_of(problem, points, values, omega0, real, ints):
-    judge_validity(values, real, ints)
+    _, radius, inertia = static_values(values)
+    judge_validity(values, radius, real, ints)
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
     real[ints[:, 2] != STATUS_OK] = np.nan
@@ -247,7 +250,6 @@ def output_columns_of(problem, points, values, omega0, real, ints):
     ramp = np.asarray(values["model.vertical_load"]) == "ramp"  # which integrates no strut
     out["peak_strut_compression"] = np.where(ramp, np.nan, out["peak_strut_compression"])
     speed = points["touchdown_speed"]
-    _, radius, inertia = static_values(values)
     columns = {name: points[name] for name in ("landing", *problem.parameters) if name in points}
     columns.update(
         slip_ratio=points["slip_ratio"],
