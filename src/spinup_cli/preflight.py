@@ -30,23 +30,19 @@ def estimate_time(config, grid):
     """A sentence on how long the grid would run here, from landings timed now."""
     import numpy as np
 
-    from .execution.chunks import IN_PROCESS_POINTS, load_kernels
-    from .solve.kernels import missing, needed
-    from .solve.points import Problem
+    from .execution.chunks import IN_PROCESS_POINTS
 
     n = min(SAMPLE_LANDINGS, grid.size)
     # Spread over the grid in exact integers (a float would round past its end).
     spread = [i * (grid.size - 1) // max(n - 1, 1) for i in range(n)]
     index = np.unique(np.array(spread, dtype=np.int64))
-    problem = Problem.from_config(config)
     points = grid.points_at(index)
-    unbuilt = missing(needed(problem), problem.model)
+    problem, unbuilt = loaded_problem(config)
     if unbuilt:
         return (
             f"not estimated: {len(unbuilt)} of the kernels it needs "
             f"({'; '.join(map(str, unbuilt))}) are not built yet; `spinup compile` builds them"
         )
-    load_kernels(problem)
     workers = 1 if grid.size < IN_PROCESS_POINTS else min(2, os.cpu_count() or 1)
     on = f"on {workers} worker{'s' if workers > 1 else ''}"
     begun = time.perf_counter()
@@ -61,6 +57,21 @@ def estimate_time(config, grid):
         f"about {format_duration(grid.size * each / workers)} {on} ({each * 1e3:.3g} ms a landing, "
         f"{len(index)} of its landings timed now)"
     )
+
+
+def loaded_problem(config):
+    """``(problem, unbuilt)``: the config's Problem with the kernels it needs
+    loaded, or, where some are not built, those kernels (none loaded: check
+    compiles nothing)."""
+    from .execution.chunks import load_kernels
+    from .solve.kernels import missing, needed
+    from .solve.points import Problem
+
+    problem = Problem.from_config(config)
+    unbuilt = missing(needed(problem), problem.model)
+    if not unbuilt:
+        load_kernels(problem)
+    return problem, unbuilt
 
 
 def budgeted_landings(problem, points):
@@ -419,15 +430,11 @@ def corner_landing_warnings(config):
     wheel turning backwards), and a strut past its stroke (strut.stroke).
     None said when the kernels it needs are not built (the run-time estimate
     says so)."""
-    from .execution.chunks import load_kernels
-    from .solve.kernels import missing, needed
     from .solve.model import WORST_END
-    from .solve.points import Problem
 
-    problem = Problem.from_config(config)
-    if missing(needed(problem), problem.model):
+    problem, unbuilt = loaded_problem(config)
+    if unbuilt:
         return []
-    load_kernels(problem)
     reach = _corner_values(config)
     said, run = [], []
     for kind, worst in (("loads the tire hardest", {"sink_rate": max, **WORST_END}),
