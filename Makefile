@@ -79,7 +79,7 @@ bench: $(STAMP)
 # ---- the paper: tables, figures, report; outputs are committed.
 # The environment stamp is a prerequisite: a fresh set-up (or a changed
 # pyproject) rebuilds every output once, whatever mtimes git checked out.
-PAPER := $(BIN)/python -m spinup_cli.paper
+PAPER := $(BIN)/python -m spinup_cli.paper --baseline configs/baseline.toml
 TABLES := results/table3.parquet results/table4.parquet
 FIGURES := $(addprefix results/,fig3.png fig6.png fig7.png fig8.png fig9.png fig10.png \
 	sensitivity.png certification.png)

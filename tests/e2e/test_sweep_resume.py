@@ -12,7 +12,7 @@ import pytest
 from spinup_cli.config.load import load_config
 from spinup_cli.design.grid import Grid
 from spinup_cli.execution.chunks import ChunkPlan
-from spinup_cli.orchestration import _manifest
+from spinup_cli.orchestration.resume import manifest as _manifest
 from spinup_cli.output.checkpoints import Checkpoints
 from spinup_cli.output.reader import read_metadata
 from sweep_configs import (
@@ -260,12 +260,12 @@ def test_resume_of_a_complete_output_says_so(write_config, tmp_path):
 def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
     write_config, tmp_path, monkeypatch
 ):
-    from spinup_cli import orchestration
+    from spinup_cli.orchestration import to_file
 
     config = write_config(SMALL)
     out = tmp_path / "r.parquet"
 
-    monkeypatch.setattr(orchestration, "os", RenameRefused())
+    monkeypatch.setattr(to_file, "os", RenameRefused())
     result = invoke("sweep", config, "--output", out, "--quiet")
     assert result.exit_code == 3 and result.output.count("\n") == 1, result.output
     assert "writing failed" in result.output and "1 of 1 chunk (45 of 45 points)" in result.output
@@ -278,14 +278,14 @@ def test_a_failed_rename_keeps_every_chunk_and_resumes_from_them(
 
 @pytest.mark.parametrize("kind", THREE_CHUNKS)
 def test_resume_says_how_many_chunks_it_reuses(write_config, tmp_path, monkeypatch, kind):
-    from spinup_cli import orchestration
+    from spinup_cli.orchestration import to_file
 
     config = write_config(THREE_CHUNKS[kind])
     command = "sensitivity" if kind == "sensitivity" else "sweep"
     out = tmp_path / "r.parquet"
     partial = tmp_path / "r.parquet.partial"
 
-    monkeypatch.setattr(orchestration, "os", RenameRefused())
+    monkeypatch.setattr(to_file, "os", RenameRefused())
     stopped = invoke(command, config, "--output", out, "--quiet")
     assert stopped.exit_code == 3 and "3 of 3 chunks" in stopped.output, stopped.output
     (middle,) = partial.glob("chunk-00000001-*.parquet")

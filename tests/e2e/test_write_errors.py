@@ -143,7 +143,7 @@ def test_a_history_that_runs_out_of_memory_is_one_line(tmp_path, monkeypatch):
 
 
 def test_an_analysis_whose_indices_cannot_be_added_is_one_line_and_resumes(tmp_path, monkeypatch):
-    from spinup_cli import orchestration
+    from spinup_cli.orchestration import to_file
     from spinup_cli.output.reader import read_metadata
 
     config = tmp_path / "s.toml"
@@ -156,7 +156,7 @@ def test_an_analysis_whose_indices_cannot_be_added_is_one_line_and_resumes(tmp_p
     def full(path, extra):
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
 
-    monkeypatch.setattr(orchestration, "add_metadata", full)
+    monkeypatch.setattr(to_file, "add_metadata", full)
     result = invoke("sensitivity", config, "--output", out, "--quiet")
     assert result.exit_code == 3, result.output
     assert result.output == (
