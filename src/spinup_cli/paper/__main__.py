@@ -1,4 +1,6 @@
-"""``python -m spinup_cli.paper --baseline CONFIG TARGET OUT [INPUTS...]``: one table, figure or report.
+"""One table, figure or report of the paper, from the command line.
+
+``python -m spinup_cli.paper --baseline CONFIG TARGET OUT [INPUTS...]``
 
 CONFIG is the paper's baseline landing (configs/baseline.toml in a checkout):
 every figure and the report's own landings start from it. Targets: fig3, fig6,

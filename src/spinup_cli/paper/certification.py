@@ -86,24 +86,46 @@ def certification_section(cases):
         label: [r["peak_drag"] / r["appendix_d_drag"] for r in rows]
         for label, rows in cases.items()
     }
-    spinups = {label: [r["spinup_time"] for r in rows] for label, rows in cases.items()}
-    drag_ratios = {label: [r["drag_ratio"] for r in rows] for label, rows in cases.items()}
-    gear = cases["two-mass gear"]
-    before_peak = sum(r["spinup_time"] < r["peak_load_time"] for r in gear)
-    against_appendix = [f"{label} {_span(values, '.2f')}" for label, values in ratios.items()]
-    shares = [r["load_share_at_half_rise"] for r in gear]
-    above = all(r["drag_ratio"] >= MIN_DRAG_SHARE for rows in cases.values() for r in rows)
-    over_cap = [label for label, values in drag_ratios.items() if max(values) > APPENDIX_D_CAP]
+    friction = max(r["peak_friction"] for rows in cases.values() for r in rows)
     bottomed = [
         f"{label} at {sink:g} m/s"
         for label, rows in cases.items()
         for sink, r in zip(SINK_RATES, rows, strict=True)
         if r["tire_bottomed"]
     ]
-    measured = BESSELINK_SPINUP_TIME
-    from_measured = [t / measured - 1 for t in spinups["two-mass gear"]]
-    frictions = [r["peak_friction"] for rows in cases.values() for r in rows]
-    friction = max(frictions)
+    text = [
+        *_appendix_text(cases, ratios, friction),
+        _spinup_text(cases),
+        _drag_text(cases, friction),
+        _friction_text(cases, friction),
+    ]
+    if bottomed:
+        text.append(
+            "Past the model's validity, the tire bottomed on its rim (its deflection F_R / k_t "
+            f"exceeding its section) in {', '.join(bottomed)}: those rows describe a linear "
+            "tire without a rim."
+        )
+    return [
+        "## Against the certification method and published measurements",
+        "",
+        "The baseline's static wheel (s0 = 1) at 75.6 m/s under each vertical-load model, over "
+        "sink rates up to the 3.05 m/s limit descent velocity of 14 CFR 25.473: the simulated "
+        "peak drag beside `appendix_d_drag`, the spin-up drag of 14 CFR Part 23 Appendix D "
+        "(from NACA TN 863, Hootman & Jones 1942) evaluated from the same landing's peak load "
+        "F_Vmax and its time t_s, the wheel's inertia and static rolling radius. The ramp "
+        "rises to the two-mass gear's peak load at the two-mass gear's t_s. Fig. "
+        "certification.png plots both drags against the sink rate.",
+        "",
+        *_table(cases),
+        "",
+        *[paragraph for line in text for paragraph in (line, "")],
+    ]
+
+
+def _appendix_text(cases, ratios, friction):
+    """Each model's peak drag against the appendix's formula, and why they differ."""
+    against_appendix = [f"{label} {_span(values, '.2f')}" for label, values in ratios.items()]
+    shares = [r["load_share_at_half_rise"] for r in cases["two-mass gear"]]
     at_touchdown = [
         label for label, rows in cases.items() if all(r["peak_load_time"] == 0.0 for r in rows)
     ]
@@ -111,7 +133,7 @@ def certification_section(cases):
         r["appendix_d_drag"] == APPENDIX_D_CAP * r["peak_load"] for r in cases[label]
     )]  # fmt: skip
     capped_ratios = sorted({round(v, 2) for label in capped for v in ratios[label]})
-    text = [
+    return (
         "The appendix's formula assumes the vertical load rises linearly to F_Vmax over t_s, "
         "a constant friction n = 0.8 and the static rolling radius; its F_Hmax is the drag "
         "when the rim reaches the ground speed, capped at 0.8 F_Vmax. "
@@ -139,6 +161,17 @@ def certification_section(cases):
         f"{_span(ratios['two-mass gear'], '.2f')}: its load is not the appendix's line, "
         f"reaching {_span(shares, '.0%')} of its peak at half its t_s, where the line is at "
         "50 %.",
+    )
+
+
+def _spinup_text(cases):
+    """Each model's spin-up time against the measured wheel and Appendix D23.1(b)."""
+    spinups = {label: [r["spinup_time"] for r in rows] for label, rows in cases.items()}
+    gear = cases["two-mass gear"]
+    before_peak = sum(r["spinup_time"] < r["peak_load_time"] for r in gear)
+    measured = BESSELINK_SPINUP_TIME
+    from_measured = [t / measured - 1 for t in spinups["two-mass gear"]]
+    return (
         "Spin-up time (first |λ| <= 0.01), by model: "
         + "; ".join(f"{label} {_span(values, '.3f')} s" for label, values in spinups.items())
         + f", against about {measured} s measured on a B747-400 main-gear wheel (Besselink "
@@ -147,7 +180,16 @@ def certification_section(cases):
         f'spin-up lies {_span(from_measured, "+.0%")} from it. The often-quoted "typically '
         'less than 0.1 s" is left out: no source for it was found. 14 CFR 23 Appendix '
         "D23.1(b) says the wheel spins up before the vertical load peaks on most gears; "
-        f"the two-mass gear does so at {before_peak} of {len(gear)} sink rates.",
+        f"the two-mass gear does so at {before_peak} of {len(gear)} sink rates."
+    )
+
+
+def _drag_text(cases, friction):
+    """Each model's drag ratio against 14 CFR 25.479(d)(1) and the appendix's cap."""
+    drag_ratios = {label: [r["drag_ratio"] for r in rows] for label, rows in cases.items()}
+    above = all(r["drag_ratio"] >= MIN_DRAG_SHARE for rows in cases.values() for r in rows)
+    over_cap = [label for label, values in drag_ratios.items() if max(values) > APPENDIX_D_CAP]
+    return (
         "Drag ratio peak_drag / peak_load: "
         + "; ".join(f"{label} {_span(values, '.2f')}" for label, values in drag_ratios.items())
         + f". 14 CFR 25.479(d)(1) asks for an aft drag of at least {MIN_DRAG_SHARE:.0%} of the "
@@ -157,31 +199,17 @@ def certification_section(cases):
             f"{' and '.join(over_cap)} exceed the cap, with |μ| at up to {friction:g}."
             if over_cap
             else "no model exceeds it."
-        ),
+        )
+    )
+
+
+def _friction_text(cases, friction):
+    """The largest |μ| against what dry concrete measures."""
+    frictions = [r["peak_friction"] for rows in cases.values() for r in rows]
+    return (
         f"Peak friction: {friction:.2f} at most against a mean maximum of about "
         f"{DRY_CONCRETE_FRICTION} on dry concrete, with no effect of speed or load evident "
         "(Sawyer & Kolnick 1959, NASA TR R-20, C-123B tests): the lumped LuGre parameters of "
         f"the paper's Table 1 let |μ| reach {friction / DRY_CONCRETE_FRICTION - 1:.0%} above it"
-        + (", in every model at every sink rate." if min(frictions) == friction else "."),
-    ]
-    if bottomed:
-        text.append(
-            "Past the model's validity, the tire bottomed on its rim (its deflection F_R / k_t "
-            f"exceeding its section) in {', '.join(bottomed)}: those rows describe a linear "
-            "tire without a rim."
-        )
-    return [
-        "## Against the certification method and published measurements",
-        "",
-        "The baseline's static wheel (s0 = 1) at 75.6 m/s under each vertical-load model, over "
-        "sink rates up to the 3.05 m/s limit descent velocity of 14 CFR 25.473: the simulated "
-        "peak drag beside `appendix_d_drag`, the spin-up drag of 14 CFR Part 23 Appendix D "
-        "(from NACA TN 863, Hootman & Jones 1942) evaluated from the same landing's peak load "
-        "F_Vmax and its time t_s, the wheel's inertia and static rolling radius. The ramp "
-        "rises to the two-mass gear's peak load at the two-mass gear's t_s. Fig. "
-        "certification.png plots both drags against the sink rate.",
-        "",
-        *_table(cases),
-        "",
-        *[paragraph for line in text for paragraph in (line, "")],
-    ]
+        + (", in every model at every sink rate." if min(frictions) == friction else ".")
+    )
