@@ -35,11 +35,12 @@ run: kernels results/table3.parquet
 test: lint kernels
 	$(BIN)/pytest
 
-## lint: ruff, and the layers' import contract (import-linter, pyproject.toml)
+## lint: ruff, the layers' import contract (import-linter) and the types (mypy), pyproject.toml
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
 	$(BIN)/ruff format --check src tests benchmarks
 	$(BIN)/lint-imports
+	$(BIN)/mypy
 
 format: $(STAMP)
 	$(BIN)/ruff format src tests benchmarks

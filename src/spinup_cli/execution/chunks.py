@@ -89,7 +89,7 @@ class PendingChunks:
 
 
 # Worker side: the problem is sent once per process, then only chunk indices.
-_WORKER = {}
+_WORKER: dict[str, object] = {}
 
 
 def _exit_with_parent(parent):

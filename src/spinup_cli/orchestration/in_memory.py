@@ -9,6 +9,7 @@ from ..columns import output_columns
 from ..config.load import as_config
 from ..design import design_of
 from ..execution.chunks import ChunkPlan, LocalProcesses, PendingChunks
+from ..execution.interface import Backend, ProgressMeter
 from ..execution.progress import Silent
 from ..solve.points import Problem
 
@@ -21,8 +22,8 @@ if TYPE_CHECKING:
 def sweep(
     config: Config | str | os.PathLike,
     workers: int = 2,
-    progress: object | None = None,
-    backend: object | None = None,
+    progress: ProgressMeter | None = None,
+    backend: Backend | None = None,
 ) -> pd.DataFrame:
     """Run a config's points in memory: the same chunks and kernels as
     ``spinup sweep``, without a file.

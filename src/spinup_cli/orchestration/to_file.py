@@ -30,6 +30,7 @@ from ..execution.chunks import (
     LocalProcesses,
     PendingChunks,
 )
+from ..execution.interface import Backend, ProgressMeter
 from ..execution.progress import Silent
 from ..output.checkpoints import add_metadata, check_complete
 from ..output.files import (
@@ -91,8 +92,8 @@ def sweep_to_file(
     output: str | os.PathLike,
     resume: bool = False,
     force: bool = False,
-    progress: object | None = None,
-    backend: object | None = None,
+    progress: ProgressMeter | None = None,
+    backend: Backend | None = None,
     log: Callable[[str], None] | None = None,
     annotate: Callable[[Path], dict | None] | None = None,
     quiet: bool = False,

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from .files import OutputInUse
 
-_HELD = set()  # the lock files this process holds
+_HELD: set[str] = set()  # the lock files this process holds
 
 
 _HELD_GUARD = threading.Lock()

@@ -1,0 +1,61 @@
+"""The house's size rules, read from the sources by AST.
+
+Functions outside the compiled core stay short enough to read at once, modules
+stay under 500 lines, and the installed package never reaches into the
+checkout around it (``Path(__file__).parents[...]``), so that it works from a
+wheel.
+"""
+
+import ast
+from pathlib import Path
+
+import spinup_cli
+
+PACKAGE = Path(spinup_cli.__file__).parent
+SOURCES = sorted(PACKAGE.rglob("*.py"))
+LONGEST_FUNCTION = 80  # lines, decorators left out, docstring included
+LONGEST_MODULE = 500  # lines
+
+
+def _functions(tree):
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            yield node
+
+
+def test_no_function_outside_core_exceeds_80_lines():
+    long = [
+        f"{path.relative_to(PACKAGE)}:{node.lineno} {node.name} ({lines} lines)"
+        for path in SOURCES
+        if "core" not in path.relative_to(PACKAGE).parts
+        for node in _functions(ast.parse(path.read_text()))
+        if (lines := node.end_lineno - node.lineno + 1) > LONGEST_FUNCTION
+    ]
+    assert not long, long
+
+
+def test_no_module_exceeds_500_lines():
+    long = [
+        f"{path.relative_to(PACKAGE)} ({lines} lines)"
+        for path in SOURCES
+        if (lines := len(path.read_text().splitlines())) > LONGEST_MODULE
+    ]
+    assert not long, long
+
+
+def test_nothing_reaches_outside_the_package_by_parents():
+    reaching = [
+        f"{path.relative_to(PACKAGE)}:{node.lineno}"
+        for path in SOURCES
+        for node in ast.walk(ast.parse(path.read_text()))
+        if isinstance(node, ast.Attribute) and node.attr == "parents"
+    ]
+    assert not reaching, reaching
+
+
+def test_the_rules_see_a_long_function(tmp_path):
+    """The length rule counts what it should: a 81-line function is one too long."""
+    body = "\n".join(f"    x{i} = {i}" for i in range(80))
+    tree = ast.parse(f"def f():\n{body}\n")
+    (node,) = _functions(tree)
+    assert node.end_lineno - node.lineno + 1 == LONGEST_FUNCTION + 1
