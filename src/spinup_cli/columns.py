@@ -1,101 +1,25 @@
-"""The output columns: their names, units, descriptions and storage kinds (docs/output.md).
+"""The output columns as a config gives them, in file order (docs/output.md).
 
-The vocabulary of results, below the config: which columns a config gives,
-in file order. Imports :mod:`.axes` and :mod:`.core.types` (the kernel's own column names).
+The vocabulary of results, below the config. Each result column's name, unit,
+description and storage kind is an entry of :data:`~.core.outputs.OUTPUT_COLUMNS`,
+the one table the kernels take their slots from; here are the columns a config
+gives, and those of its parameter axes. Imports :mod:`.axes` and :mod:`.core.outputs`.
 """
 
 from .axes import INTEGER_AXES, PARAMETERS, STRING_AXES, parameter_values
-from .core.types import (
-    HISTORY_COLUMNS,
-)
+from .core.outputs import HISTORY, OUTPUT_COLUMNS
+
+#: The columns a sweep stores, each with its entry of core.outputs' table.
+STORED = {c.name: c for c in OUTPUT_COLUMNS if c.stored}
 
 #: Sweep output columns and their units, in file order (docs/output.md).
-COLUMN_UNITS = {
-    "slip_ratio": "-",
-    "touchdown_speed": "m/s",
-    "sink_rate": "m/s",
-    "initial_wheel_speed": "rad/s",
-    "wear": "N s",
-    "wear_volume": "m^3",
-    "rubber_mass": "kg",
-    "energy_wear_volume": "m^3",
-    "energy_rubber_mass": "kg",
-    "spinup_time": "s",
-    "peak_load": "N",
-    "peak_friction": "-",
-    "peak_drag": "N",
-    "peak_drag_time": "s",
-    "peak_load_time": "s",
-    "peak_strut_compression": "m",
-    "drag_ratio": "-",
-    "appendix_d_drag": "N",
-    "friction_energy": "J",
-    "wheel_energy": "J",
-    "steps": "-",
-    "rejected_steps": "-",
-    "status": "-",
-    "tire_bottomed": "-",
-    "strut_bottomed": "-",
-}
-
+COLUMN_UNITS = {name: c.unit for name, c in STORED.items()}
 
 #: What each sweep column means; the Parquet file carries it in the field's metadata.
-COLUMN_DESCRIPTIONS = {
-    "slip_ratio": "initial slip ratio s0 = 1 - r_e omega(0) / v",
-    "touchdown_speed": "horizontal speed v at touchdown",
-    "sink_rate": "vertical speed at touchdown, the strut's initial compression rate",
-    "initial_wheel_speed": "wheel speed omega(0) = (1 - s0) v / r_e,static",
-    "wear": "normalized Archard wear V_N: the integral of F_R |lambda| over the run",
-    "wear_volume": "Archard wear volume K V_N v / H",
-    "rubber_mass": "tread mass worn away, wear_volume times [tire] tread_density",
-    "energy_wear_volume": "wear volume from the friction energy, k_E friction_energy",
-    "energy_rubber_mass": "tread mass worn away, energy_wear_volume times [tire] tread_density",
-    "spinup_time": "first time |lambda| <= 0.01; NaN with status ok when the wheel has "
-    "not spun up within [solver] duration",
-    "peak_load": "largest vertical tire load F_R of the solution",
-    "peak_friction": "largest |mu| of the solution",
-    "peak_drag": "largest drag |F_x| = |mu| F_R of the solution",
-    "peak_drag_time": "when peak_drag occurs, from touchdown",
-    "peak_load_time": "when the vertical load first reaches peak_load, from touchdown",
-    "peak_strut_compression": "largest compression of the strut (of the aircraft against the "
-    "unsprung mass on the two-mass gear); NaN under vertical_load = ramp, which has no strut",
-    "drag_ratio": "peak_drag / peak_load",
-    "appendix_d_drag": "the spin-up drag of 14 CFR 23 Appendix D, (1/r_e) sqrt(2 I (V_H - V_c) "
-    "n F_Vmax / t_s) from this row's peak_load and peak_load_time, capped at 0.8 F_Vmax",
-    "friction_energy": "the integral of F_x v_r: friction work the wheel does not take, heat at "
-    "the contact patch",
-    "wheel_energy": "kinetic energy the wheel gained, I (omega(T)^2 - omega(0)^2) / 2",
-    "steps": "accepted integration steps",
-    "rejected_steps": "rejected integration steps",
-    "status": '"ok", or why the point failed (its physical results are then NaN)',
-    "tire_bottomed": "the deflection F_R / k_t exceeded the tire's section (tire radius less "
-    "rim radius) at the peak load: past the model's validity; false for a failed point",
-    "strut_bottomed": "the strut's compression went past its stroke (strut.stroke, more than "
-    "the solver's rtol of it): false where no stroke is given, and for a failed point",
-}
+COLUMN_DESCRIPTIONS = {name: c.description for name, c in STORED.items()}
 
-
-assert COLUMN_DESCRIPTIONS.keys() == COLUMN_UNITS.keys()
-
-
-HISTORY_UNITS = {
-    "time": "s",
-    "vertical_load": "N",
-    "friction_force": "N",
-    "slip_ratio": "-",
-    "friction_coefficient": "-",
-    "wheel_speed": "rad/s",
-    "rolling_radius": "m",
-    "wear": "N s",
-    "strut_compression": "m",
-    "strut_velocity": "m/s",
-    "bristle_deflection": "m",
-    "friction_power": "W",
-    "tire_deflection": "m",
-}
-
-
-assert tuple(HISTORY_UNITS) == HISTORY_COLUMNS
+#: The columns of a time history and their units, in the kernel's order.
+HISTORY_UNITS = {c.name: c.unit for c in HISTORY}
 
 
 #: Columns given only with the parameters they need: column -> groups of
@@ -159,10 +83,10 @@ def column_description(name):
 
 def column_kind(name):
     """``"string"``, ``"bool"``, ``"int"`` or ``"float"``: how a column is stored."""
-    if name == "status" or name in STRING_AXES:
+    if name in STORED:
+        return STORED[name].kind
+    if name in STRING_AXES:
         return "string"
-    if name in ("tire_bottomed", "strut_bottomed"):
-        return "bool"
-    if name in ("steps", "rejected_steps", "landing") or name in INTEGER_AXES:
+    if name == "landing" or name in INTEGER_AXES:
         return "int"
     return "float"

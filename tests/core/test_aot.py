@@ -16,7 +16,8 @@ from test_batch import ALL_STATUSES, NO_ABORT, SOLVERS
 from spinup_cli.config.load import parse_config
 from spinup_cli.core import aot
 from spinup_cli.core.batch import integrate_points
-from spinup_cli.core.types import REAL_OUTPUTS, solver_table
+from spinup_cli.core.outputs import REAL_OUTPUTS
+from spinup_cli.core.types import solver_table
 from spinup_cli.solve.model import landing_model, solver_settings
 
 

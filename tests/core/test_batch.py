@@ -12,8 +12,8 @@ import pytest
 from spinup_cli.config.load import parse_config
 from spinup_cli.core.batch import points_kernel
 from spinup_cli.core.dopri import landing_kernel
+from spinup_cli.core.outputs import REAL_OUTPUTS
 from spinup_cli.core.types import (
-    REAL_OUTPUTS,
     STATUS_FIXED_STEP_ERROR,
     STATUS_MAX_STEPS,
     STATUS_MIN_STEP,

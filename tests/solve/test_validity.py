@@ -18,8 +18,8 @@ from hypothesis import strategies as st
 from spinup_cli.aircraft import presets
 from spinup_cli.config.errors import ConfigError
 from spinup_cli.config.load import parse_config
+from spinup_cli.core.outputs import REAL_OUTPUTS
 from spinup_cli.core.types import (
-    REAL_OUTPUTS,
     STATUS_MESSAGES,
     STATUS_OK,
     STATUS_WHEEL_BACKWARDS,

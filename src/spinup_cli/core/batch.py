@@ -29,6 +29,7 @@ from .events import peak_values
 from .lanes import lane_model, lane_storage, store_lane
 from .layout import (
     ACCEPT,
+    COUNTS,
     FAIL,
     LAST_DRAG,
     LAST_FRICTION,
@@ -45,6 +46,7 @@ from .layout import (
     STATUS,
     STEPS,
 )
+from .outputs import IntSlot
 from .rhs import ONE_MASS, TWO_MASS, state_rows, two_mass
 from .stages import attempt_lanes
 from .tableau import SOLUTION
@@ -158,9 +160,10 @@ def land_points(
     uses row ``solver_of[k]``, so fixed-step and adaptive lanes, or lanes of
     different tolerances, can run side by side (a sweep passes one).
     speeds [m/s], sink_rates [m/s], omega0s [rad/s]: 1-D arrays of length n.
-    Writes ``real_out[k]``, the landing's results in the order of
-    :data:`~.types.REAL_OUTPUTS` (:func:`~.dopri.write_results`), and
-    ``int_out[k] = (steps, rejected_steps, status)``. abort: a one-element
+    Writes ``real_out[k]``, the landing's results in the slots of
+    :class:`~.outputs.RealSlot` (:func:`~.dopri.write_results`), and
+    ``int_out[k]``, its steps, rejected steps and status in those of
+    :class:`~.outputs.IntSlot`. abort: a one-element
     int64 array; another thread sets it non-zero to stop at the next step,
     the outputs then incomplete (the caller discards them).
     """
@@ -175,7 +178,7 @@ def land_points(
     K = np.zeros((7, rows, lanes))
     obs = np.zeros((3, lanes))
     stats = np.zeros((STATS, lanes))
-    counts = np.zeros((3, lanes), dtype=np.int64)
+    counts = np.zeros((COUNTS, lanes), dtype=np.int64)
     # The solver settings of each lane's landing, as arrays the vectorised
     # passes can read.
     lane_speed = np.ones((2, lanes))  # v [m/s] and 1/v [s/m] (stages.evaluate_lanes)
@@ -308,9 +311,9 @@ def land_points(
                     finished = True
             if finished:
                 write_results(real_out, k, Y, stats, lane)
-                int_out[k, 0] = counts[STEPS, lane]
-                int_out[k, 1] = counts[REJECTED, lane]
-                int_out[k, 2] = counts[STATUS, lane]
+                int_out[k, IntSlot.STEPS] = counts[STEPS, lane]
+                int_out[k, IntSlot.REJECTED_STEPS] = counts[REJECTED, lane]
+                int_out[k, IntSlot.STATUS] = counts[STATUS, lane]
                 point[lane] = -1
                 active -= 1
 

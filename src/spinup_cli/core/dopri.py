@@ -39,6 +39,7 @@ from .events import (
 from .lanes import lane_model
 from .layout import (
     ACCEPT,
+    COUNTS,
     FAIL,
     LAST_LOAD,
     LAST_SLIP,
@@ -59,6 +60,7 @@ from .layout import (
     STATUS,
     STEPS,
 )
+from .outputs import HISTORY_COLUMNS, REAL_OUTPUTS, HistorySlot, RealSlot
 from .rhs import (
     FRICTION_ENERGY,
     OMEGA,
@@ -74,14 +76,7 @@ from .rhs import (
 )
 from .stages import attempt_lanes, evaluate_lanes, initial_step
 from .tableau import SOLUTION
-from .types import (
-    HISTORY_COLUMNS,
-    LOAD_RAMP,
-    METHOD_FIXED,
-    REAL_OUTPUTS,
-    STATUS_MAX_STEPS,
-    STATUS_OK,
-)
+from .types import LOAD_RAMP, METHOD_FIXED, STATUS_MAX_STEPS, STATUS_OK
 
 
 @jit
@@ -178,18 +173,18 @@ def record_events(Y, Y_new, K, obs, lane, t, h, speed, p, stats, unsprung):
 
 @inline
 def write_results(real_out, k, Y, stats, lane):
-    """Row ``k`` of ``real_out``: the lane's results in :data:`~.types.REAL_OUTPUTS`' order."""
-    real_out[k, 0] = Y[WEAR, lane]
-    real_out[k, 1] = stats[SPINUP_TIME, lane]
-    real_out[k, 2] = stats[PEAK_LOAD, lane]
-    real_out[k, 3] = stats[PEAK_FRICTION, lane]
-    real_out[k, 4] = stats[PEAK_DRAG, lane]
-    real_out[k, 5] = stats[PEAK_DRAG_TIME, lane]
-    real_out[k, 6] = stats[PEAK_LOAD_TIME, lane]
-    real_out[k, 7] = stats[PEAK_STROKE, lane]
-    real_out[k, 8] = stats[LEAST_WHEEL_SPEED, lane]
-    real_out[k, 9] = Y[FRICTION_ENERGY, lane]
-    real_out[k, 10] = Y[OMEGA, lane]
+    """Row ``k`` of ``real_out``: the lane's results, each in its :class:`~.outputs.RealSlot`."""
+    real_out[k, RealSlot.WEAR] = Y[WEAR, lane]
+    real_out[k, RealSlot.SPINUP_TIME] = stats[SPINUP_TIME, lane]
+    real_out[k, RealSlot.PEAK_LOAD] = stats[PEAK_LOAD, lane]
+    real_out[k, RealSlot.PEAK_FRICTION] = stats[PEAK_FRICTION, lane]
+    real_out[k, RealSlot.PEAK_DRAG] = stats[PEAK_DRAG, lane]
+    real_out[k, RealSlot.PEAK_DRAG_TIME] = stats[PEAK_DRAG_TIME, lane]
+    real_out[k, RealSlot.PEAK_LOAD_TIME] = stats[PEAK_LOAD_TIME, lane]
+    real_out[k, RealSlot.PEAK_STRUT_COMPRESSION] = stats[PEAK_STROKE, lane]
+    real_out[k, RealSlot.LEAST_WHEEL_SPEED] = stats[LEAST_WHEEL_SPEED, lane]
+    real_out[k, RealSlot.FRICTION_ENERGY] = Y[FRICTION_ENERGY, lane]
+    real_out[k, RealSlot.FINAL_WHEEL_SPEED] = Y[OMEGA, lane]
 
 
 @inline
@@ -204,20 +199,23 @@ def record_row(history, row, t, Y, speed, p, unsprung):
     strut, load, radius, vr, slip, dbristle, mu, _ = contact_at(
         Y[0, 0], Y[1, 0], Y[2, 0], Y[3, 0], zu, zudot, speed, p, unsprung
     )
-    history[row, 0] = t
-    history[row, 1] = load
-    history[row, 2] = mu * load
-    history[row, 3] = slip
-    history[row, 4] = mu
-    history[row, 5] = Y[2, 0]
-    history[row, 6] = radius
-    history[row, 7] = Y[WEAR, 0]
+    history[row, HistorySlot.TIME] = t
+    history[row, HistorySlot.VERTICAL_LOAD] = load
+    history[row, HistorySlot.FRICTION_FORCE] = mu * load
+    history[row, HistorySlot.SLIP_RATIO] = slip
+    history[row, HistorySlot.FRICTION_COEFFICIENT] = mu
+    history[row, HistorySlot.WHEEL_SPEED] = Y[2, 0]
+    history[row, HistorySlot.ROLLING_RADIUS] = radius
+    history[row, HistorySlot.WEAR] = Y[WEAR, 0]
     # The strut's own compression: of the aircraft against the unsprung mass
     # on the two-mass gear.
-    history[row, 8], history[row, 9] = strut_stroke(Y, 0, unsprung)
-    history[row, 10] = Y[3, 0]
-    history[row, 11] = friction_power(mu * load, vr)
-    history[row, 12] = load * (1.0 / p.tire_stiffness)  # δ = F_R / k_t (eq. 5)
+    compression, rate = strut_stroke(Y, 0, unsprung)
+    history[row, HistorySlot.STRUT_COMPRESSION] = compression
+    history[row, HistorySlot.STRUT_VELOCITY] = rate
+    history[row, HistorySlot.BRISTLE_DEFLECTION] = Y[3, 0]
+    history[row, HistorySlot.FRICTION_POWER] = friction_power(mu * load, vr)
+    # δ = F_R / k_t (eq. 5)
+    history[row, HistorySlot.TIRE_DEFLECTION] = load * (1.0 / p.tire_stiffness)
     return history
 
 
@@ -233,10 +231,10 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     another thread sets non-zero to stop the integration at the next step
     (the results are then incomplete, and the caller discards them).
 
-    Returns ``(results, counts, history, state)``: results in the order of
-    :data:`~.types.REAL_OUTPUTS` (:func:`write_results`), counts = (steps,
-    rejected_steps, status), history with the columns of
-    :data:`~.types.HISTORY_COLUMNS` (no rows unless record), state the final
+    Returns ``(results, counts, history, state)``: results in the slots of
+    :class:`~.outputs.RealSlot` (:func:`write_results`), counts in those of
+    :class:`~.outputs.IntSlot` (steps, rejected_steps, status), history in
+    those of :class:`~.outputs.HistorySlot` (no rows unless record), state the final
     ``(z, ż, ω, z̃, V_N, E_f, z_u, ż_u)``. Peaks and the spin-up time are located on
     the dense output; the spin-up time is NaN if |λ| never falls to 0.01.
     """
@@ -256,7 +254,7 @@ def land(p, s, speed, sink_rate, omega0, record, abort, unsprung):
     err = np.empty(1)
     check = np.empty(1)
     stats = np.empty((STATS, 1))
-    counts = np.zeros((3, 1), dtype=np.int64)
+    counts = np.zeros((COUNTS, 1), dtype=np.int64)
     capacity = int(min(s.duration / min(s.max_step, s.step), 1e6)) + 2 if record else 0
     history = np.empty((capacity, len(HISTORY_COLUMNS)))
     rows = 0

@@ -1,10 +1,13 @@
 """The rows of the per-lane arrays the step loops share: results, counts, observations.
 
-``stats[row, lane]`` holds a landing's results (rows below
-rows 0-7, what dopri.write_results reports) and the bookkeeping of its peaks; ``counts[row, lane]``
-its steps, rejected steps and status; ``obs[row, lane]`` what the last
+``stats[row, lane]`` holds a landing's results (rows 0-7, which
+dopri.write_results reports) and the bookkeeping of its peaks; ``counts[row, lane]``
+its steps, rejected steps and status, a row per slot of the kernel's integer
+outputs (:class:`~.outputs.IntSlot`); ``obs[row, lane]`` what the last
 evaluation of the right-hand side saw at the step's end.
 """
+
+from .outputs import INT_OUTPUTS, IntSlot
 
 # Outcomes of one attempted step.
 ACCEPT, REJECT, FAIL = 0, 1, 2
@@ -28,7 +31,9 @@ LAST_SLIP = 11
 PEAKED = 3
 STATS = 12
 
-STEPS, REJECTED, STATUS = 0, 1, 2
+# The counts a landing ends with are its integer outputs: a row per slot.
+STEPS, REJECTED, STATUS = IntSlot.STEPS, IntSlot.REJECTED_STEPS, IntSlot.STATUS
+COUNTS = len(INT_OUTPUTS)
 
 # Observables of the last evaluation, a column per lane (see rhs.rates).
 OBS_LOAD, OBS_SLIP, OBS_MU = 0, 1, 2

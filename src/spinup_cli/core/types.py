@@ -49,39 +49,6 @@ STATUS_MESSAGES = {
     "the initial slip ratio and the load per tire",
 }
 
-#: What a kernel reports of each landing, in the order it writes them
-#: (dopri.write_results): the row of the batched kernel's real outputs.
-REAL_OUTPUTS = (
-    "wear",  # N s
-    "spinup_time",  # s
-    "peak_load",  # N
-    "peak_friction",  # -
-    "peak_drag",  # N
-    "peak_drag_time",  # s
-    "peak_load_time",  # s
-    "peak_strut_compression",  # m
-    "least_wheel_speed",  # rad/s
-    "friction_energy",  # J
-    "final_wheel_speed",  # rad/s
-)
-
-# Columns of a recorded time history, in the order the kernel writes them.
-HISTORY_COLUMNS = (
-    "time",  # s
-    "vertical_load",  # N
-    "friction_force",  # N
-    "slip_ratio",  # -
-    "friction_coefficient",  # -
-    "wheel_speed",  # rad/s
-    "rolling_radius",  # m
-    "wear",  # N s
-    "strut_compression",  # m
-    "strut_velocity",  # m/s
-    "bristle_deflection",  # m
-    "friction_power",  # W
-    "tire_deflection",  # m
-)
-
 
 class LandingModel(NamedTuple):
     """Physical parameters of one wheel's landing, SI units throughout."""

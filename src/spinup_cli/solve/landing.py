@@ -11,9 +11,7 @@ import numpy as np
 
 from ..axes import AXES
 from ..cancel import AbortFlag, call_interruptibly
-from ..core.types import (
-    HISTORY_COLUMNS,
-)
+from ..core.outputs import HISTORY_COLUMNS
 from ..physics.tire import initial_wheel_speed
 from .kernels import load_landing_kernel
 from .model import derived_values
@@ -75,16 +73,7 @@ def run_landing(
 
     config = as_config(config)
     abort = abort or AbortFlag()
-
-    point = config.landing.model_copy(
-        update={
-            k: v
-            for k, v in dict(
-                slip_ratio=slip_ratio, touchdown_speed=touchdown_speed, sink_rate=sink_rate
-            ).items()
-            if v is not None
-        }
-    )
+    point = _landing_point(config, slip_ratio, touchdown_speed, sink_rate)
     problem = Problem.from_config(config)
     omega0 = initial_wheel_speed(
         point.slip_ratio, point.touchdown_speed, problem.model.static_radius
@@ -104,17 +93,27 @@ def run_landing(
         problem.values,
         np.array([omega0]),
         real.reshape(1, -1).copy(),
-        counts.reshape(1, 3).copy(),
+        counts.reshape(1, -1).copy(),
     )
     summary = {
         name: values[0].item() if hasattr(values[0], "item") else values[0]
         for name, values in columns.items()
     }
-    frame = None
-    if history:
-        import pandas as pd
-
-        frame = pd.DataFrame(rows, columns=list(HISTORY_COLUMNS))
-        if config.model.vertical_load == "ramp":  # no gear integrated: its rows hold the clock
-            frame[["strut_compression", "strut_velocity"]] = np.nan
+    frame = _history_frame(rows, config) if history else None
     return LandingResult(summary, frame, derived_values(config))
+
+
+def _landing_point(config, slip_ratio, touchdown_speed, sink_rate):
+    """The config's [landing] point, with each value given in place of its own."""
+    given = dict(slip_ratio=slip_ratio, touchdown_speed=touchdown_speed, sink_rate=sink_rate)
+    return config.landing.model_copy(update={k: v for k, v in given.items() if v is not None})
+
+
+def _history_frame(rows, config):
+    """The kernel's history ``rows`` as a DataFrame of :data:`~..core.outputs.HISTORY_COLUMNS`."""
+    import pandas as pd
+
+    frame = pd.DataFrame(rows, columns=list(HISTORY_COLUMNS))
+    if config.model.vertical_load == "ramp":  # no gear integrated: its rows hold the clock
+        frame[["strut_compression", "strut_velocity"]] = np.nan
+    return frame

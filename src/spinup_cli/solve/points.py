@@ -14,9 +14,9 @@ import numpy as np
 from ..axes import AXES, PRESET_AXIS, SWITCH_AXES, axis_array, parameter_values
 from ..cancel import AbortFlag
 from ..columns import COLUMN_UNITS
+from ..core.outputs import INT_OUTPUTS, REAL_OUTPUTS, IntSlot
 from ..core.types import (
     DEFAULT_WIDTH,
-    REAL_OUTPUTS,
     STATUS_BELOW_RIM,
     STATUS_MESSAGES,
     STATUS_OK,
@@ -144,7 +144,7 @@ def integrate_batch(model, solver, speeds, sinks, omega0, width, abort):
     integrate_points = batch_kernel(model)
     n = speeds.shape[0]
     real = np.empty((n, len(REAL_OUTPUTS)))
-    ints = np.empty((n, 3), dtype=np.int64)
+    ints = np.empty((n, len(INT_OUTPUTS)), dtype=np.int64)
     integrate_points(
         model,
         solver_table([solver]),
@@ -185,7 +185,7 @@ def solve_points(problem, points, width=None, abort=None):
     switches = [name for name in parameters if name in SWITCH_AXES]
     omega0 = np.empty(n)
     real = np.empty((n, len(REAL_OUTPUTS)))
-    ints = np.empty((n, 3), dtype=np.int64)
+    ints = np.empty((n, len(INT_OUTPUTS)), dtype=np.int64)
     for index in _switch_groups(points, switches):
         group = {
             name: value[index] if isinstance(value, np.ndarray) else value
@@ -220,7 +220,8 @@ def judge_validity(values, static_radius, real, ints):
     static_radius: the points' static rolling radius [m] (model.static_values).
     """
     out = dict(zip(REAL_OUTPUTS, real.T, strict=True))
-    ok = ints[:, 2] == STATUS_OK
+    status = ints[:, IntSlot.STATUS]
+    ok = status == STATUS_OK
     with np.errstate(invalid="ignore"):
         checks = (
             (
@@ -234,9 +235,9 @@ def judge_validity(values, static_radius, real, ints):
             ),
             (out["least_wheel_speed"] < 0.0, STATUS_WHEEL_BACKWARDS),
         )
-    for failed, status in checks:
+    for failed, code in checks:
         failing = ok & failed
-        ints[failing, 2] = status
+        status[failing] = code
         ok &= ~failing
 
 
@@ -245,7 +246,8 @@ def output_columns_of(problem, points, values, omega0, real, ints):
     judge_validity(values, radius, real, ints)
     # A failed point keeps its row and its step counts, but no physical results
     # that a reader could average by mistake.
-    real[ints[:, 2] != STATUS_OK] = np.nan
+    status = ints[:, IntSlot.STATUS]
+    real[status != STATUS_OK] = np.nan
     out = dict(zip(REAL_OUTPUTS, real.T.copy(), strict=True))
     ramp = np.asarray(values["model.vertical_load"]) == "ramp"  # which integrates no strut
     out["peak_strut_compression"] = np.where(ramp, np.nan, out["peak_strut_compression"])
@@ -259,9 +261,9 @@ def output_columns_of(problem, points, values, omega0, real, ints):
         **{name: out[name] for name in REAL_OUTPUTS if name in COLUMN_UNITS},
         **certification_columns(out, values, radius, inertia, points["slip_ratio"], speed),
         wheel_energy=wheel_energy(inertia, out["final_wheel_speed"], omega0),
-        steps=ints[:, 0].copy(),
-        rejected_steps=ints[:, 1].copy(),
-        status=np.array([STATUS_MESSAGES[int(code)] for code in ints[:, 2]], dtype=object),
+        steps=ints[:, IntSlot.STEPS].copy(),
+        rejected_steps=ints[:, IntSlot.REJECTED_STEPS].copy(),
+        status=np.array([STATUS_MESSAGES[int(code)] for code in status], dtype=object),
         # Deflection F_R / k_t (eqs. 3-8) past the section R - rim radius, at
         # the largest load; false where the point failed (no peak load).
         tire_bottomed=out["peak_load"] > bottoming_load(values),
