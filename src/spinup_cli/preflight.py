@@ -228,37 +228,13 @@ def config_at_point(config, point):
     return config.model_copy(update=changed)
 
 
-class _Corners:
-    """A campaign's or an analysis's config as a grid of its inputs' ends.
-
-    What :func:`spinup_cli.solve.model.validity_warnings` reads of a config
-    (its tables, ``parameter_axes`` and ``axis``), with each input and the
-    compare key an axis of the values it reaches (:func:`_reach`): the grid's
-    worst corner is then the campaign's.
-    """
-
-    def __init__(self, config, reach):
-        self._config, self._reach = config, reach
-
-    def __getattr__(self, name):
-        return getattr(self._config, name)
-
-    @property
-    def parameter_axes(self):
-        from .axes import AXES
-
-        return {name: values for name, values in self._reach.items() if name not in AXES}
-
-    def axis(self, name):
-        return self._reach.get(name) or self._config.axis(name)
-
-
 def corner_warnings(config):
     """Sentences on a campaign or analysis whose worst corner bottoms the tire:
     the grid's :func:`~spinup_cli.solve.model.validity_warnings` over the
     values its inputs and compare key reach, saying which ends of the corner
     are far quantiles rather than bounds."""
-    from .solve.model import WORST_END, validity_warnings
+    from .config.cross import WORST_END
+    from .solve.model import validity_warnings
 
     spec = config.sampled
     kind = "campaign" if config.campaign is not None else "analysis"
@@ -266,9 +242,8 @@ def corner_warnings(config):
     reach, quantiles = {}, []
     for name, value in given.items():
         reach[name], far = _reach(value)
-        # The end validity_warnings takes: the largest sink rate, each
-        # parameter's worst end; other inputs do not load the tire.
-        worst = max if name == "sink_rate" else WORST_END.get(name)
+        # The end validity_warnings takes; other inputs do not load the tire.
+        worst = WORST_END.get(name)
         if worst is not None and worst(reach[name]) in far:
             end = worst(reach[name])
             side = "max" if worst is max else "min"
@@ -278,7 +253,8 @@ def corner_warnings(config):
     note = f" ({'; '.join(quantiles)})" if quantiles else ""
     return [
         f"at the {kind}'s worst corner{note}, {warning}"
-        for warning in validity_warnings(_Corners(config, reach))
+        # The grid of the values its inputs reach: its worst corner is the campaign's.
+        for warning in validity_warnings(config.as_grid(reach))
     ]
 
 
@@ -364,20 +340,6 @@ def tolerance_warnings(config, point):
     return said
 
 
-# Which end of an input compresses the strut the most: the worst corner for
-# strut.stroke (corner_landing_warnings). Inputs not named take their first value.
-STRUT_WORST_END = {
-    "sink_rate": max,
-    "aircraft.mass": max,
-    "aircraft.gravity": max,
-    "aircraft.gear_stiffness": min,
-    "aircraft.gear_damping": min,
-    "tire.vertical_stiffness": max,
-    "aircraft.main_gear_wheels": max,  # on the two-mass gear, a stiffer footing
-    "strut.stroke": min,
-}
-
-
 # Corner landings check runs at most: one per combination of the names
 # (presets, switches) a config's rows take.
 MAX_CORNERS = 16
@@ -424,20 +386,20 @@ def _corner_points(reach, worst):
 
 def corner_landing_warnings(config):
     """Sentences on the landings at the config's worst corners, run now: the
-    corner that loads the tire hardest (solve.model.WORST_END) and the one
-    that compresses the strut the most (:data:`STRUT_WORST_END`). Warned:
+    corner that loads the tire hardest and the one that compresses the strut
+    the most (config.cross's WORST_END and STRUT_WORST_END). Warned:
     a landing that fails (the tire through the runway, below its rim, the
     wheel turning backwards), and a strut past its stroke (strut.stroke).
     None said when the kernels it needs are not built (the run-time estimate
     says so)."""
-    from .solve.model import WORST_END
+    from .config.cross import STRUT_WORST_END, WORST_END
 
     problem, unbuilt = loaded_problem(config)
     if unbuilt:
         return []
     reach = _corner_values(config)
     said, run = [], []
-    for kind, worst in (("loads the tire hardest", {"sink_rate": max, **WORST_END}),
+    for kind, worst in (("loads the tire hardest", WORST_END),
                         ("compresses the strut most", STRUT_WORST_END)):  # fmt: skip
         points, fixed = _corner_points(reach, worst)
         if fixed in run:  # the same corner: said already

@@ -19,24 +19,10 @@ from ..axes import (
     axis_extremes,
     check_axis_value,
 )
+from .cross import CROSS_CHECKED
 from .errors import DOCS, ConfigError, key_line, table_errors
 from .locate import describe_error
 from .tables import Config, axis_values
-
-# The parameters in checks across keys (tire against rim, the static load
-# against the tire): each check is monotonic in each, so the corners of the
-# grid are where it can fail.
-CROSS_CHECKED = (
-    "aircraft.mass",
-    "aircraft.main_gear_wheels",
-    "aircraft.gravity",
-    "tire.radius",
-    "tire.mass",
-    "tire.vertical_stiffness",
-    "rim.radius",
-    "rim.mass",
-)
-
 
 _LANDING_TABLES = ("landing", "sweep")
 
@@ -119,7 +105,7 @@ def check_corners(data, ends, blame):
     smallest and largest value, the support of a campaign input's
     distribution (after truncation), an analysis input's range, the levels of
     a compare key; one end for a value that does not vary. Each check across
-    keys is monotonic in each of :data:`CROSS_CHECKED` (the tire against its
+    keys is monotonic in each of :data:`~.cross.CROSS_CHECKED` (the tire against its
     rim, the static load against the tire), so a config valid at every corner
     is valid inside. blame(names, message) gives the ConfigError of a corner
     that fails, ``names`` the keys that make it fail: those whose other end

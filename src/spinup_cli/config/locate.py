@@ -5,6 +5,7 @@ from __future__ import annotations
 import difflib
 import re
 
+from .cross import CHECKED_TOGETHER
 from .errors import DOCS, ConfigError, find_line, set_of
 from .tables import Config
 
@@ -54,7 +55,7 @@ def describe_error(error, text, source, overrides=None):
         # the ramp, the tire against its rim), fails where a --set changed one
         # of its keys: the file's line of the key it is reported at may hold a
         # valid value, or be no line at all (a key the --set made necessary).
-        keys = _CHECKED_TOGETHER.get(name, ())
+        keys = CHECKED_TOGETHER.get(name, ())
         setting = next(((n, o) for n, o in overrides.items() if n in keys), None)
     if setting is not None:
         return ConfigError(f"--set {setting[1]}", None if setting[0] == name else name, message)
@@ -62,20 +63,3 @@ def describe_error(error, text, source, overrides=None):
     if line is None and table and key:
         line = find_line(text, table, None)
     return ConfigError(source, name, message, line)
-
-
-# The keys of each check across keys, by the key it is reported at.
-_CHECKED_TOGETHER = {
-    "model.ramp_load": ("model.vertical_load",),
-    "model.ramp_time": ("model.vertical_load",),
-    "model.hardness": ("model.wear_coefficient",),
-    "solver.min_step": ("solver.max_step",),
-    "solver.step": ("solver.method", "solver.duration"),
-    "solver.duration": ("solver.method", "solver.step", "solver.max_step", "solver.max_steps"),
-    "tire.radius": ("tire.radius", "rim.radius"),
-    "tire.vertical_stiffness": (
-        "aircraft.mass", "aircraft.gravity", "aircraft.main_gear_wheels", "tire.radius",
-        "tire.vertical_stiffness",
-    ),
-    "wheel.inertia": ("tire.mass", "rim.mass", "wheel.inertia"),
-}  # fmt: skip

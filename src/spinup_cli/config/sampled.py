@@ -7,13 +7,13 @@ import os
 
 from ..axes import AXES, MAX_POINTS, PARAMETERS
 from .checks import (
-    CROSS_CHECKED,
     check_corners,
     dotted_entries,
     key_check,
     not_sweepable,
     value_extremes,
 )
+from .cross import CROSS_CHECKED
 from .errors import DOCS, set_of
 from .tables import axis_values
 

@@ -9,7 +9,8 @@ from pydantic import ValidationError
 
 from ..axes import AXES, INTEGER_AXES, PARAMETERS, STRING_AXES
 from . import sampled
-from .checks import CROSS_CHECKED, dotted_entries, key_check, not_sweepable
+from .checks import dotted_entries, key_check, not_sweepable
+from .cross import CROSS_CHECKED
 from .distributions import RangeSpec
 from .errors import ConfigError, find_line, table_errors
 from .sampled import (

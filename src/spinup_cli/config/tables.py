@@ -25,12 +25,20 @@ from pydantic import (
 
 from ..aircraft import presets
 from ..axes import AXES, MAX_POINTS, AxisRange, check_axis_value
-from ..physics import gear, tire
 from ..physics.certification import APPENDIX_D_FRICTION
+from .cross import WHOLE_CONFIG, failed_check
 
 
 class _Table(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True, allow_inf_nan=False)
+
+
+def _passing(model, scope):
+    """``model`` where it passes the checks across keys of ``scope`` (:mod:`.cross`)."""
+    message = failed_check(model, scope)
+    if message is not None:
+        raise ValueError(message)
+    return model
 
 
 class Aircraft(_Table):
@@ -105,23 +113,8 @@ class Model(_Table):
         return float(value)
 
     @model_validator(mode="after")
-    def _archard_pair(self):
-        if (self.wear_coefficient is None) != (self.hardness is None):
-            raise ValueError(
-                "hardness: wear_coefficient and hardness go together; give both or neither"
-            )
-        return self
-
-    @model_validator(mode="after")
-    def _ramp_given(self):
-        if self.vertical_load == "ramp":
-            for key in ("ramp_load", "ramp_time"):
-                if getattr(self, key) is None:
-                    raise ValueError(
-                        f'{key}: vertical_load = "ramp" takes the tire\'s load as ramp_load '
-                        "[N per tire] reached linearly at ramp_time [s] and held; give both"
-                    )
-        return self
+    def _cross_checks(self):
+        return _passing(self, "model")
 
 
 class Solver(_Table):
@@ -138,28 +131,8 @@ class Solver(_Table):
     max_steps: int = Field(1_000_000, ge=1)
 
     @model_validator(mode="after")
-    def _steps(self):
-        if self.min_step > self.max_step:
-            raise ValueError(
-                f"min_step: {self.min_step:.6g} is larger than max_step ({self.max_step:.6g}); "
-                "make min_step <= max_step"
-            )
-        if self.method == "fixed":
-            if self.step > self.duration:
-                raise ValueError(
-                    f"step: the fixed step {self.step:.6g} s is longer than the duration "
-                    f"{self.duration:.6g} s; make step <= duration"
-                )
-            needed, what = math.ceil(self.duration / self.step), "fixed steps of step"
-        else:
-            needed, what = math.ceil(self.duration / self.max_step), "steps of at most max_step"
-        if needed > self.max_steps:
-            raise ValueError(
-                f"duration: {self.duration:.6g} s needs {needed:.3g} {what}, more than "
-                f"max_steps ({self.max_steps}); shorten the duration, lengthen the step "
-                "or raise max_steps"
-            )
-        return self
+    def _cross_checks(self):
+        return _passing(self, "solver")
 
 
 class Landing(_Table):
@@ -268,25 +241,7 @@ class Config(_Table):
 
     @model_validator(mode="after")
     def _physically_possible(self):
-        if self.tire.radius <= self.rim.radius:
-            raise ValueError(
-                f"tire.radius: the tire ({self.tire.radius:.6g} m) must be larger than its rim "
-                f"(rim.radius = {self.rim.radius:.6g} m)"
-            )
-        load = gear.static_tire_load(
-            self.aircraft.mass, self.aircraft.gravity, self.aircraft.main_gear_wheels
-        )
-        compliance = tire.rolling_compliance(self.tire.vertical_stiffness)
-        radius = tire.rolling_radius(load, self.tire.radius, compliance)
-        if radius <= 0:
-            raise ValueError(
-                f"tire.vertical_stiffness: the static load m g / n = {load:.4g} N "
-                "(aircraft.mass, gravity, main_gear_wheels) flattens the tire to a rolling "
-                f"radius of {radius:.3g} m, where R - delta/3 must stay > 0; raise "
-                "tire.vertical_stiffness or tire.radius, or check the aircraft"
-            )
-        if self.wheel.inertia is None and self.tire.mass + self.rim.mass <= 0:
-            raise ValueError("wheel.inertia: tire and rim have no mass; give [wheel] inertia")
+        _passing(self, WHOLE_CONFIG)
         points = math.prod(len(self.axis(name)) for name in AXES)
         if points > MAX_POINTS:
             raise ValueError(
@@ -365,6 +320,17 @@ class Config(_Table):
         """
         values = getattr(self.sweep, name) if self.sweep is not None else None
         return values if values is not None else (getattr(self.landing, name),)
+
+    def as_grid(self, axes):
+        """This config as a grid over ``axes`` (name -> a tuple of values): a
+        landing axis its [sweep] axis, a parameter a parameter axis; its
+        campaign or analysis left out. A campaign's or an analysis's worst
+        corner is the worst corner of the grid of the values its inputs reach."""
+        landing = {name: values for name, values in axes.items() if name in AXES}
+        grid = self.model_copy(update={"sweep": Sweep.model_construct(**landing)})
+        grid._parameters = {name: values for name, values in axes.items() if name not in AXES}
+        grid._campaign = grid._sensitivity = None
+        return grid
 
     def resolved(self):
         """Every parameter with its defaults filled in, as plain data."""

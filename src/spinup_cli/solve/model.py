@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from ..axes import axis_extremes, parameter_values
+from ..config.cross import WORST_END  # the worst ends of the checks across keys
 from ..core.types import (
     LOAD_GEAR,
     LOAD_RAMP,
@@ -103,20 +104,6 @@ def least_rolling_radius(peak_load, values, static_radius):
     dynamic = tire.rolling_radius(peak_load, values["tire.radius"], compliance)
     fixed = np.asarray(values["model.rolling_radius"]) == "static"
     return np.where(fixed, static_radius, dynamic)
-
-
-# Which end of a parameter axis loads the tire hardest against its section.
-WORST_END = {
-    "aircraft.mass": max,
-    "aircraft.gravity": max,
-    "aircraft.main_gear_wheels": min,
-    "aircraft.gear_damping": max,
-    "aircraft.gear_stiffness": max,
-    "tire.vertical_stiffness": min,
-    "tire.radius": min,
-    "rim.radius": max,
-    "model.ramp_load": max,
-}
 
 
 def validity_warnings(config):
