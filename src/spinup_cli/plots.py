@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 from matplotlib.font_manager import FontProperties  # noqa: E402
 from matplotlib.ticker import MaxNLocator, ScalarFormatter  # noqa: E402
 
-from .analysis.indices import RANKED_BY
+from .config.sensitivity_methods import METHODS  # noqa: E402
 from .output.files import new_file  # noqa: E402
 from .output.schema import label  # noqa: E402
 from .report import design_words  # noqa: E402
@@ -127,16 +127,6 @@ def campaign_figure(frame, value, compare, units):
     return fig
 
 
-#: Per method: the bars drawn per input (index, its interval or None, legend).
-INDEX_BARS = {
-    "sobol": (("S1", "S1_conf", "first order S1"), ("ST", "ST_conf", "total order ST")),
-    "morris": (
-        ("mu_star", "mu_star_conf", "μ* (mean |elementary effect|)"),
-        ("sigma", None, "σ (sd of the elementary effects)"),
-    ),
-}
-
-
 def input_order(method, entries, inputs):
     """One order of the inputs for every panel, the most influential first: the
     ranking of the first of ``entries`` with a finite index (each analysed
@@ -144,7 +134,7 @@ def input_order(method, entries, inputs):
     (``inputs``). Panels that each ranked their own way would put an input
     at a different height in each, and reading one across them would need a
     search for its name."""
-    ranked = RANKED_BY[method]
+    ranked = METHODS[method].ranked_by
     for entry in entries:
         if any(_finite(v[ranked]) for v in entry["indices"].values()):
             return sorted(entry["indices"], key=lambda n: -_finite(entry["indices"][n][ranked]))
@@ -159,10 +149,6 @@ def index_unit(entry, units):
     if " / " in entry["label"]:
         return "-"
     return units.get(entry["output"], "-")
-
-
-def index_xlabel(method, unit):
-    return "Sobol' index [-]" if method == "sobol" else f"μ*, σ [{unit}]"
 
 
 def sensitivity_figure(indices, units):
@@ -202,8 +188,8 @@ def index_panel(ax, entry, indices, order, unit="-", title=None):
     indices: the analysis (its method, and its inputs' units for the tick
     labels); unit: the output's (:func:`index_unit`); title wrapped to the panel.
     """
-    method = indices["method"]
-    bars = INDEX_BARS[method]
+    method = METHODS[indices["method"]]
+    bars = method.bars
     names = order[::-1]
     y = np.arange(len(names))
     width = 0.8 / len(bars)
@@ -215,7 +201,7 @@ def index_panel(ax, entry, indices, order, unit="-", title=None):
                 capsize=2, error_kw={"lw": 0.8})  # fmt: skip
     input_units = {name: given["unit"] for name, given in indices["inputs"].items()}
     ax.set_yticks(y, [axis_label(n, input_units) for n in names], fontsize=8)
-    ax.set_xlabel(index_xlabel(method, unit), fontsize=9)
+    ax.set_xlabel(method.xlabel(unit), fontsize=9)
     panel = ax.get_figure().get_figwidth() / max(1, ax.get_subplotspec().get_gridspec().ncols)
     ax.set_title(wrapped(title or entry["label"], panel * 0.9, 9), fontsize=9)
     ax.axvline(0.0, color="k", lw=0.6)

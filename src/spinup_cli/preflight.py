@@ -6,7 +6,6 @@ worst corner bottoms the tire. May import the config, the designs and
 solving; it writes nothing.
 """
 
-import math
 import numbers
 import os
 import threading
@@ -107,11 +106,12 @@ def _reach(value):
 
     value: a [campaign.inputs] value (a number, or a Distribution), a compare
     key's levels (a tuple) or a [sensitivity] range (a pair, also a tuple).
-    A continuous distribution reaches from its lowest to its highest value
-    after truncation, its min and max; an end that neither bounds is its
-    :data:`FAR_QUANTILE` (or 1 less it) quantile of the truncated
-    distribution. A choice reaches the values it draws with a weight above 0,
-    an empirical input its file's smallest and largest value.
+    A distribution reaches what its kind says
+    (:meth:`~spinup_cli.config.distributions.Distribution.reach`): a
+    continuous one from its lowest to its highest value after truncation, an
+    end that neither min nor max bounds at its :data:`FAR_QUANTILE` (or 1
+    less it) quantile; a choice the values it draws with a weight above 0, an
+    empirical input its file's smallest and largest value.
     """
     from .config.distributions import Distribution
 
@@ -119,24 +119,7 @@ def _reach(value):
         return value, {}
     if not isinstance(value, Distribution):
         return (value,), {}
-    if value.kind == "choice":
-        weights = value.weights or (1.0,) * len(value.values)
-        return tuple(v for v, w in zip(value.values, weights, strict=True) if w > 0), {}
-    if value.kind == "empirical":
-        values = sorted(value.values)
-        return (values[0], values[-1]), {}
-    if value.kind in ("uniform", "triangular"):
-        return (value.get("min"), value.get("max")), {}
-    ends, far = [], {}
-    for side, q in (("min", FAR_QUANTILE), ("max", 1.0 - FAR_QUANTILE)):
-        end = value.get(side)
-        if end is None:
-            end = value.quantile(q)
-            far[end] = q
-        elif side == "min" and value.kind != "normal":
-            end = max(end, 0.0)  # a lognormal or Weibull starts at 0, whatever min says
-        ends.append(end)
-    return tuple(ends), far
+    return value.reach(FAR_QUANTILE)
 
 
 def _median(value):
@@ -149,22 +132,7 @@ def _median(value):
     """
     from .config.distributions import Distribution
 
-    if not isinstance(value, Distribution):
-        return value
-    if value.kind == "choice":
-        weights = value.weights or (1.0,) * len(value.values)
-        pairs = list(zip(value.values, weights, strict=True))
-        if not all(isinstance(v, numbers.Number) for v in value.values):
-            return max(pairs, key=lambda pair: pair[1])[0]
-        total, running = math.fsum(weights), 0.0
-        for number, weight in sorted(pairs):
-            running += weight
-            if running >= total / 2:
-                return number
-    if value.kind == "empirical":
-        values = sorted(value.values)
-        return values[(len(values) - 1) // 2]
-    return value.quantile(0.5)
+    return value.median() if isinstance(value, Distribution) else value
 
 
 def derived_point(config):

@@ -2,13 +2,14 @@
 ``spinup sensitivity``).
 
 May import :mod:`.analysis` and :mod:`.output` (the JSON of a finished
-summary); it computes nothing, it writes what the analysis found.
+summary), and the sensitivity methods (how each's indices are written); it
+computes nothing, it writes what the analysis found.
 """
 
 import math
 
-from .analysis.indices import GROUP_NAMES, INDICES, METHOD_NAMES
 from .analysis.summary import MISSING_REASONS
+from .config.sensitivity_methods import METHODS
 from .output.schema import counted
 
 
@@ -140,20 +141,15 @@ def summary_markdown(summary, title):
 def design_words(indices, groups=None):
     """E.g. "Sobol' indices, 2048 of 2048 groups of 18 landings" (``groups``
     those analysed; without it, the design alone)."""
-    method = indices["method"]
+    method = METHODS[indices["method"]]
     counted = indices["samples"] if groups is None else f"{groups} of {indices['samples']}"
-    return f"{METHOD_NAMES[method]}, {counted} {GROUP_NAMES[method]} of {indices['group']} landings"
+    return f"{method.title}, {counted} {method.groups} of {indices['group']} landings"
 
 
 def indices_markdown(indices):
     """The indices as Markdown tables, one per output, inputs ranked."""
     units = {name: given["unit"] for name, given in indices["inputs"].items()}
-    method = indices["method"]
-    header = (
-        "| input | S1 | ±95 % | ST | ±95 % |"
-        if method == "sobol"
-        else "| input | μ* | ±95 % | σ | μ |"
-    )
+    method = METHODS[indices["method"]]
     out = []
     for entry in indices["results"]:
         out += [
@@ -161,12 +157,12 @@ def indices_markdown(indices):
             "",
             f"{design_words(indices, entry['groups'])}.",
             "",
-            header,
+            method.header,
             "|---|---|---|---|---|",
         ]
         for name, values in entry["indices"].items():
             shown = name + (f" [{units[name]}]" if units.get(name, "-") != "-" else "")
-            cells = [_or_dash(values[k], method) for k in INDICES[method]]
+            cells = [_or_dash(values[k], method) for k in method.indices]
             out.append(f"| {shown} | " + " | ".join(cells) + " |")
         out += [*(f"Warning: {w}" for w in entry["warnings"]), ""]
     return "\n".join(out) + "\n"
@@ -175,4 +171,4 @@ def indices_markdown(indices):
 def _or_dash(value, method):
     if value is None or not math.isfinite(value):
         return "-"
-    return f"{value:.3f}" if method == "sobol" else f"{value:.4g}"
+    return method.formatted(value)

@@ -2,7 +2,8 @@
 
 A failed landing (or an output that is NaN) takes its whole group or
 trajectory out of the analysis, since each index is a difference within one.
-SALib is imported only here and in the design's sampling.
+What differs between the methods is each method's
+(:data:`~spinup_cli.config.sensitivity_methods.METHODS`), SALib's analysis too.
 """
 
 import json
@@ -11,26 +12,14 @@ import warnings
 
 import numpy as np
 
+from ..config.sensitivity_methods import METHODS
 from ..design.sensitivity import require_salib, salib_problem
 from ..output.schema import counted
 
-#: What each method computes, and what its rows come in, in words.
-METHOD_NAMES = {"sobol": "Sobol' indices", "morris": "Morris elementary effects"}
-GROUP_NAMES = {"sobol": "groups", "morris": "trajectories"}
 CONFIDENCE = 0.95
 
 
 RESAMPLES = 100  # bootstrap resamples behind SALib's confidence intervals
-
-
-#: The indices each method gives, per input, in the order the tables show them.
-INDICES = {
-    "sobol": ("S1", "S1_conf", "ST", "ST_conf"),
-    "morris": ("mu_star", "mu_star_conf", "sigma", "mu"),
-}
-
-
-RANKED_BY = {"sobol": "ST", "morris": "mu_star"}
 
 
 def _targets(spec):
@@ -67,22 +56,9 @@ def _left_out_reason(ok, y):
 
 def _salib_indices(spec, problem, inputs, y):
     """SALib's analysis of the kept rows: ``inputs`` (Morris's trajectories) and outputs ``y``."""
-    from SALib.analyze import morris, sobol
-
     with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
         warnings.simplefilter("ignore")  # a constant output: NaN indices, said by analyze
-        if spec.method == "sobol":
-            # A Generator, not the int: SALib's Sobol' analysis reads a seed of
-            # 0 as none and draws its bootstrap from the global state.
-            # default_rng(seed) passes through it unchanged.
-            return sobol.analyze(
-                problem, y, calc_second_order=False, num_resamples=RESAMPLES,
-                conf_level=CONFIDENCE, seed=np.random.default_rng(spec.seed),
-            )  # fmt: skip
-        return morris.analyze(
-            problem, inputs, y, num_resamples=RESAMPLES,
-            conf_level=CONFIDENCE, num_levels=spec.levels, seed=spec.seed,
-        )  # fmt: skip
+        return METHODS[spec.method].analyze(problem, inputs, y, spec, RESAMPLES, CONFIDENCE)
 
 
 def analyze(frame, spec):
@@ -90,8 +66,9 @@ def analyze(frame, spec):
 
     Returns plain data: the method and design, how many landings failed, and
     per output (each compare level's, and each level's wear relative to the
-    first's) the groups analysed and each input's indices (:data:`INDICES`),
-    ranked by ST (Morris: mu*), with a warning for every group left out.
+    first's) the groups analysed and each input's indices (its method's
+    ``indices``), ranked by its ``ranked_by`` (ST; Morris: mu*), with a
+    warning for every group left out.
     """
     require_salib()
     levels = len(spec.compare[1]) if spec.compare else 1
@@ -102,7 +79,8 @@ def analyze(frame, spec):
     ok = (frame["status"].to_numpy() == "ok").reshape(spec.landings, levels).all(axis=1)
     first = frame.iloc[::levels]  # a landing's inputs, at its first level
     inputs = np.column_stack([first[name].to_numpy(np.float64) for name in spec.inputs])
-    unit = GROUP_NAMES[spec.method]
+    method = METHODS[spec.method]
+    unit = method.groups
     results = []
     for label, output, level, divisor in _targets(spec):
         values = frame[output].to_numpy(np.float64).reshape(spec.landings, levels)
@@ -117,7 +95,7 @@ def analyze(frame, spec):
                 f"{label}: {_left_out_reason(ok, y)}; their {left} of {spec.samples} {unit} "
                 "are left out of the analysis"
             )
-        names = INDICES[spec.method]
+        names = method.indices
         if kept < 2:
             entry["warnings"].append(f"{label}: fewer than 2 {unit} left; no indices")
             indices = {name: dict.fromkeys(names, math.nan) for name in spec.inputs}
@@ -130,7 +108,7 @@ def analyze(frame, spec):
             }
             if np.ptp(y[keep]) == 0:  # finite: groups with a NaN were left out
                 entry["warnings"].append(f"{label}: the output does not vary; no indices")
-        ranked = RANKED_BY[spec.method]
+        ranked = method.ranked_by
         order = sorted(indices, key=lambda n: -_or_low(indices[n][ranked]))
         entry["indices"] = {name: indices[name] for name in order}
         results.append(entry)

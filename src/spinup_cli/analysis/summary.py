@@ -25,6 +25,7 @@ import numpy as np
 
 from ..axes import AXES
 from ..columns import COLUMN_UNITS, column_kind
+from ..config.sensitivity_methods import METHODS
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -49,19 +50,6 @@ CONFIDENCE = 0.95
 # Why a column holds NaN in a landing that did not fail, where the docs say.
 MISSING_REASONS = {
     "spinup_time": "the wheel had not spun up within [solver] duration; lengthen it to see when",
-}
-
-
-# A sensitivity analysis's rows, as SALib lays them out (docs/output.md).
-DESIGNS = {
-    "sobol": (
-        "SALib's Saltelli design for Sobol' indices: groups of D + 2 = {rows} rows "
-        "that share their A and B points"
-    ),
-    "morris": (
-        "SALib's Morris design: trajectories of D + 1 = {rows} rows, each one "
-        "input's step from the last"
-    ),
 }
 
 
@@ -167,12 +155,12 @@ def _sampled(frame):
 def _caveat(spec, indices):
     """What a sensitivity file's statistics are, and are not."""
     indices = indices or {}
-    method = spec.get("method") or indices.get("method")
-    if method not in DESIGNS:
+    method = METHODS.get(spec.get("method") or indices.get("method"))
+    if method is None:
         return CAVEAT.format(design="a sensitivity analysis's design")
     inputs = len(spec.get("inputs") or indices.get("inputs") or {})
-    rows = indices.get("group", inputs + (2 if method == "sobol" else 1))
-    return CAVEAT.format(design=DESIGNS[method].format(rows=rows))
+    rows = indices.get("group", method.group(inputs))
+    return CAVEAT.format(design=method.design.format(rows=rows))
 
 
 def summarize(source: str | os.PathLike | pd.DataFrame) -> dict:

@@ -148,14 +148,12 @@ def _echo_points(grid, points):
 
 def _echo_sensitivity(design):
     from ..columns import column_unit
+    from ..config.sensitivity_methods import METHODS
     from ..output.schema import counted
 
     spec = design.spec
     levels = len(design.levels)
-    if spec.method == "sobol":
-        what = f"Sobol' indices: {spec.samples} Saltelli groups"
-    else:
-        what = f"Morris elementary effects on {spec.levels} levels: {spec.samples} trajectories"
+    what = METHODS[spec.method].described(spec)
     click.echo(
         f"[sensitivity] {what} of {spec.group} landings, {counted(spec.landings, 'landing')} x "
         f"{counted(levels, 'compare level')} = {counted(design.size, 'row')}, seed {spec.seed}"

@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-import hashlib
 from dataclasses import dataclass
-
-import numpy as np
 
 from ..axes import AXES, PARAMETERS, PRESET_AXIS
 from .checks import dotted_entries, key_check, not_sweepable
@@ -44,15 +41,7 @@ class CampaignSpec:
         inputs = {}
         for name, value in self.inputs.items():
             if isinstance(value, Distribution):
-                entry = {"distribution": value.kind, **dict(value.parameters)}
-                if value.kind == "choice":
-                    entry["values"] = list(value.values)
-                    if value.weights:
-                        entry["weights"] = list(value.weights)
-                if value.kind == "empirical":  # the data, not only its file name
-                    digest = hashlib.sha256(np.asarray(value.values, dtype=np.float64).tobytes())
-                    entry["values_sha256"] = digest.hexdigest()
-                inputs[name] = entry
+                inputs[name] = value.as_data()
             else:
                 inputs[name] = value
         data = {

@@ -21,8 +21,7 @@ from .sampled import (
     table_width,
     whole_number,
 )
-
-METHODS = ("sobol", "morris")
+from .sensitivity_methods import METHODS
 
 
 @dataclass(frozen=True)
@@ -46,7 +45,7 @@ class SensitivitySpec:
     @property
     def group(self):
         """Rows of one Saltelli group or Morris trajectory."""
-        return len(self.inputs) + (2 if self.method == "sobol" else 1)
+        return METHODS[self.method].group(len(self.inputs))
 
     @property
     def landings(self):
@@ -66,7 +65,7 @@ class SensitivitySpec:
             # The rows are SALib's: another version may sample other points.
             "sampler": f"SALib {_version_of('SALib')}",
         }
-        if self.method == "morris":
+        if METHODS[self.method].takes_levels:
             data["levels"] = self.levels
         if self.compare:
             data["compare"] = {self.compare[0]: list(self.compare[1])}
@@ -101,7 +100,7 @@ def parse_sensitivity(raw, config, data, text, source, given):
         )
     samples = whole_number(raw, "sensitivity", "samples", 2, 1024, fail)
     seed = whole_number(raw, "sensitivity", "seed", 0, 0, fail)
-    if "levels" in raw and method != "morris":
+    if "levels" in raw and not METHODS[method].takes_levels:
         raise fail("sensitivity.levels", "is Morris's grid levels; give it with method = "
                    '"morris"', key="levels")  # fmt: skip
     levels = whole_number(raw, "sensitivity", "levels", 2, 4, fail)
@@ -158,14 +157,14 @@ def parse_sensitivity(raw, config, data, text, source, given):
     check_sampled(data, ends, compare, "sensitivity", fail, given)
     spec = SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
     compared = len(compare[1]) if compare else 1
-    group = "Saltelli groups" if method == "sobol" else "trajectories"
+    group = METHODS[method].design_groups
     check_rows(
         f"{samples} {group} of {spec.group} landings = {spec.landings} landings",
         spec.landings * compared, compared, table_width(config, inputs, compare),
         "sensitivity.samples", "the analysis", fail,
     )  # fmt: skip
     memory, grid = sampled.physical_memory(), levels // 2 * 8
-    if method == "morris" and memory is not None and grid > memory:
+    if METHODS[method].takes_levels and memory is not None and grid > memory:
         raise fail(
             "sensitivity.levels",
             f"{levels} levels: SALib draws each trajectory's start from a grid of levels / 2 "

@@ -18,6 +18,7 @@ import numpy as np
 from ..axes import AXES, axis_array
 from ..config.campaign import CampaignSpec
 from ..config.distributions import Distribution
+from ..config.sensitivity_methods import METHODS
 from .campaign import Campaign
 
 INSTALL = "pip install 'spinup-cli[sensitivity]'"
@@ -58,14 +59,7 @@ def _sample(method, inputs, samples, seed, levels):
         # Sobol's balance warning for a sample that is not a power of 2:
         # spinup check says it in words (sample_warnings).
         warnings.simplefilter("ignore")
-        if method == "sobol":
-            from SALib.sample import sobol
-
-            matrix = sobol.sample(problem, samples, calc_second_order=False, seed=seed)
-        else:
-            from SALib.sample import morris
-
-            matrix = morris.sample(problem, samples, num_levels=levels, seed=seed)
+        matrix = METHODS[method].sample(problem, samples, seed, levels)
     matrix = np.ascontiguousarray(matrix, dtype=np.float64)
     matrix.setflags(write=False)
     return matrix
@@ -73,15 +67,7 @@ def _sample(method, inputs, samples, seed, levels):
 
 def sample_warnings(spec):
     """Sentences on an analysis's design worth a warning (none for a sound one)."""
-    said = []
-    samples = spec.samples
-    if spec.method == "sobol" and samples & (samples - 1):
-        power = 1 << (samples - 1).bit_length()
-        said.append(
-            f"sensitivity.samples = {samples} is not a power of 2, where Sobol' sequences "
-            f"are balanced; {power // 2} or {power} would be"
-        )
-    return said
+    return METHODS[spec.method].sample_warnings(spec.samples)
 
 
 class Design(Campaign):
