@@ -9,8 +9,9 @@ change (:mod:`.errors`, :mod:`.locate`).
 
 May import: :mod:`spinup_cli.axes`, :mod:`spinup_cli.columns`,
 :mod:`spinup_cli.physics`, pydantic, numpy; pyarrow or pandas only to read an
-empirical input's file. Nothing of designs, solving, execution, output or
-the command line.
+empirical input's file, scipy.special only where a distribution is sampled,
+SALib only where a sensitivity method samples or analyses. Nothing of
+designs, solving, execution, output or the command line.
 """
 
 from .campaign import CampaignSpec
