@@ -70,18 +70,10 @@ class Distribution:
         return {"distribution": self.kind, **dict(self.parameters), **self.law.recorded()}
 
 
-class Kind(BaseModel):
-    """One kind of distribution as [campaign.inputs] writes it: its keys, no others.
-
-    A subclass is a kind of :data:`~spinup_cli.config.distributions.DISTRIBUTIONS`:
-    its fields validate its table, :meth:`validated` makes the input of one,
-    and the rest answer for a :class:`Distribution` of it (:meth:`of`).
-    """
+class Table(BaseModel):
+    """An input's table as TOML writes it: its keys, no others; a min below its max."""
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True, allow_inf_nan=False)
-
-    # The validated input this instance answers for (set by of, not by a table).
-    _given: Distribution | None = PrivateAttr(None)
 
     @model_validator(mode="after")
     def _ordered(self):
@@ -89,6 +81,25 @@ class Kind(BaseModel):
         if low is not None and high is not None and low >= high:
             raise ValueError(f"min ({low:g}) must be below max ({high:g})")
         return self
+
+
+class RangeSpec(Table):
+    """An analysis input's range, ``{ min = ..., max = ... }`` [the input's unit]."""
+
+    min: float
+    max: float
+
+
+class Kind(Table):
+    """One kind of distribution, as [campaign.inputs] writes it and as it draws.
+
+    A subclass is a kind of :data:`~spinup_cli.config.distributions.DISTRIBUTIONS`:
+    its fields validate its table, :meth:`validated` makes the input of one,
+    and the rest answer for a :class:`Distribution` of it (:meth:`of`).
+    """
+
+    # The validated input this instance answers for (set by of, not by a table).
+    _given: Distribution | None = PrivateAttr(None)
 
     @classmethod
     def name(cls):
@@ -116,13 +127,6 @@ class Kind(BaseModel):
     def recorded(self):
         """What the resolved config records beyond the parameters as written."""
         return {}
-
-
-class RangeSpec(Kind):
-    """An analysis input's range, ``{ min = ..., max = ... }`` [the input's unit]."""
-
-    min: float
-    max: float
 
 
 class Discrete(Kind):
