@@ -15,15 +15,15 @@ import textwrap
 import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.font_manager import FontProperties  # noqa: E402
-from matplotlib.ticker import MaxNLocator, ScalarFormatter  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.font_manager import FontProperties
+from matplotlib.ticker import MaxNLocator, ScalarFormatter
 
-from .config.sensitivity_methods import METHODS  # noqa: E402
-from .output.files import new_file  # noqa: E402
-from .output.schema import label  # noqa: E402
-from .report import design_words  # noqa: E402
+from .config.sensitivity_methods import METHODS
+from .output.files import new_file
+from .output.schema import label
+from .report import design_words
 
 MAX_FACETS = 12  # panels over a third axis before --where is asked for
 #: Panels a row holds: more would shrink each below legibility, or widen the

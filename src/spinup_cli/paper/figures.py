@@ -3,14 +3,14 @@
 import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from ..physics.friction import steady_state_coefficient  # noqa: E402
-from ..plots import index_panel, input_order, panel_height, spaced, suptitle  # noqa: E402
-from .analysis import SENSITIVITY_OUTPUTS, elasticity, pivot, quadratic_fit  # noqa: E402
-from .certification import SINK_RATES  # noqa: E402
-from .reference import TABLE3_WEAR  # noqa: E402
+from ..physics.friction import steady_state_coefficient
+from ..plots import index_panel, input_order, panel_height, spaced, suptitle
+from .analysis import SENSITIVITY_OUTPUTS, elasticity, pivot, quadratic_fit
+from .certification import SINK_RATES
+from .reference import TABLE3_WEAR
 
 CASES = {"static wheel (s0 = 1)": 1.0, "pre-spun to zero slip (s0 = 0)": 0.0}
 WINDOW = 0.2  # s of the spin-up shown in Figs. 6-8
