@@ -118,7 +118,7 @@ def test_the_methods_import_no_salib_until_they_sample_or_analyse():
     code = (
         "import sys\n"
         "import spinup_cli.config.sensitivity_methods, spinup_cli.analysis.indices\n"
-        "import spinup_cli.design.sensitivity, spinup_cli.report\n"
+        "import spinup_cli.design.sensitivity, spinup_cli.markdown\n"
         "assert not [m for m in sys.modules if m.split('.')[0] == 'SALib'], 'SALib imported'\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -23,7 +23,7 @@ from matplotlib.ticker import MaxNLocator, ScalarFormatter
 from .config.sensitivity_methods import METHODS
 from .output.files import new_file
 from .output.schema import label
-from .report import design_words
+from .markdown import design_words
 
 MAX_FACETS = 12  # panels over a third axis before --where is asked for
 #: Panels a row holds: more would shrink each below legibility, or widen the

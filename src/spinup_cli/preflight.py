@@ -29,7 +29,7 @@ def estimate_time(config, grid):
     """A sentence on how long the grid would run here, from landings timed now."""
     import numpy as np
 
-    from .execution.chunks import IN_PROCESS_POINTS
+    from .execution.local import IN_PROCESS_POINTS
 
     n = min(SAMPLE_LANDINGS, grid.size)
     # Spread over the grid in exact integers (a float would round past its end).
@@ -198,11 +198,11 @@ def config_at_point(config, point):
 
 def corner_warnings(config):
     """Sentences on a campaign or analysis whose worst corner bottoms the tire:
-    the grid's :func:`~spinup_cli.solve.model.validity_warnings` over the
+    the grid's :func:`~spinup_cli.solve.validity.validity_warnings` over the
     values its inputs and compare key reach, saying which ends of the corner
     are far quantiles rather than bounds."""
     from .config.cross import WORST_END
-    from .solve.model import validity_warnings
+    from .solve.validity import validity_warnings
 
     spec = config.sampled
     kind = "campaign" if config.campaign is not None else "analysis"

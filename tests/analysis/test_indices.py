@@ -15,7 +15,7 @@ from spinup_cli.analysis.indices import analyze, indices_metadata
 from spinup_cli.config.load import load_config, parse_config
 from spinup_cli.config.sensitivity import SensitivitySpec
 from spinup_cli.design.sensitivity import sample_matrix
-from spinup_cli.execution.chunks import LocalProcesses
+from spinup_cli.execution.local import LocalProcesses
 from spinup_cli.orchestration import sweep, sweep_to_file
 from spinup_cli.output.reader import read_frame, read_metadata
 

@@ -17,7 +17,7 @@ import spinup_cli
 from spinup_cli.analysis.summary import summarize
 from spinup_cli.config.errors import ConfigError
 from spinup_cli.output.schema import strict_json
-from spinup_cli.report import summary_markdown as as_markdown
+from spinup_cli.markdown import summary_markdown as as_markdown
 
 from processes import invoke
 

@@ -12,7 +12,7 @@ from spinup_cli import summarize
 from spinup_cli.analysis.summary import paired_ratio
 from spinup_cli.config.load import parse_config
 from spinup_cli.design.campaign import Campaign
-from spinup_cli.execution.chunks import LocalProcesses
+from spinup_cli.execution.local import LocalProcesses
 from spinup_cli.orchestration import sweep_to_file
 from spinup_cli.solve.landing import run_landing
 

@@ -10,7 +10,7 @@ import pytest
 
 from spinup_cli.config.load import parse_config
 from spinup_cli.design.grid import Grid
-from spinup_cli.execution.chunks import LocalProcesses
+from spinup_cli.execution.local import LocalProcesses
 from spinup_cli.orchestration import sweep, sweep_to_file
 from spinup_cli.solve.landing import run_landing
 from spinup_cli.solve.points import Problem, solve_points

@@ -13,7 +13,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from spinup_cli.config.load import load_config, parse_config
-from spinup_cli.execution.chunks import LocalProcesses
+from spinup_cli.execution.local import LocalProcesses
 from spinup_cli.output import lock
 from spinup_cli.output.reader import read_metadata
 from spinup_cli.solve.landing import run_landing

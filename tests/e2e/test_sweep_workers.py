@@ -11,8 +11,8 @@ from pathlib import Path
 import pandas as pd
 
 from spinup_cli.config.load import load_config
-from spinup_cli.execution import chunks
-from spinup_cli.execution.chunks import LocalProcesses
+from spinup_cli.execution import local
+from spinup_cli.execution.local import LocalProcesses
 from spinup_cli.orchestration import sweep, sweep_to_file
 from sweep_configs import RESUMABLE, SMALL, stopped_within
 
@@ -54,7 +54,7 @@ def test_the_command_forks_its_workers_and_writes_the_same_file(write_config, tm
 
 def test_workers_are_forked_only_from_a_single_thread():
     code = (
-        "import threading\nfrom spinup_cli.execution.chunks import start_method\n"
+        "import threading\nfrom spinup_cli.execution.local import start_method\n"
         "print(start_method())\nthreading.Thread(target=threading.Event().wait).start()\n"
         "print(start_method())\nimport os\nos._exit(0)\n"
     )
@@ -69,7 +69,7 @@ def test_small_grids_start_no_worker_processes(write_config, tmp_path, monkeypat
     def no_pool(*args, **kwargs):
         raise AssertionError("a worker pool was started for a small grid")
 
-    monkeypatch.setattr(chunks, "ProcessPoolExecutor", no_pool)
+    monkeypatch.setattr(local, "ProcessPoolExecutor", no_pool)
     out = tmp_path / "s.parquet"
     result = invoke("sweep", write_config(SMALL), "--output", out, "--workers", 2)
     assert result.exit_code == 0, result.output

@@ -85,7 +85,7 @@ def entry_point():
     Two libraries would start idle threads at import that this process does
     not need (spinup does no linear algebra, and pyarrow's jemalloc purges
     without a thread too); without them a sweep can fork its workers
-    (:func:`spinup_cli.execution.chunks.start_method`). A value the user set is kept.
+    (:func:`spinup_cli.execution.local.start_method`). A value the user set is kept.
 
     The interpreter's last garbage collection walks every object numba made
     where the kernels ran from its cache; freezing

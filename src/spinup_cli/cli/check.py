@@ -54,7 +54,8 @@ def check(config_path, overrides, points):
     from ..config.sampled import in_bytes
     from ..design import design_of
     from ..output.schema import counted, row_bytes
-    from ..solve.model import DERIVED_UNITS, derived_values, validity_warnings
+    from ..solve.model import DERIVED_UNITS, derived_values
+    from ..solve.validity import validity_warnings
 
     config = load_config_or_exit(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))

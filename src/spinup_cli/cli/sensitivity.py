@@ -45,7 +45,7 @@ def sensitivity(
     from ..analysis.indices import indices_metadata
     from ..design.sensitivity import MissingSALib, require_salib
     from ..design.sensitivity import sample_warnings as design_warnings
-    from ..report import indices_markdown
+    from ..markdown import indices_markdown
 
     try:
         require_salib()

@@ -28,7 +28,7 @@ def summarize(parquet_path, as_json):
     """
     from ..analysis.summary import summarize as statistics
     from ..output.schema import strict_json
-    from ..report import summary_markdown
+    from ..markdown import summary_markdown
 
     frame, *_ = read_sweep_file(parquet_path)  # a sweep file, or exit 2 saying what it is not
     summary = statistics(frame)

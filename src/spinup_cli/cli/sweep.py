@@ -22,7 +22,7 @@ def backend_of(workers, scheduler, scheduler_file):
     """Local processes, or a Dask cluster; explicit options beat the environment."""
     from click.core import ParameterSource
 
-    from ..execution.chunks import LocalProcesses
+    from ..execution.local import LocalProcesses
 
     ctx = click.get_current_context()
     from_env = ctx.get_parameter_source("scheduler") is ParameterSource.ENVIRONMENT

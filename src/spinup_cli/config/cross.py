@@ -152,7 +152,7 @@ CROSS_CHECKS = (
     CrossCheck("wheel.inertia", WHOLE_CONFIG,
                {"tire.mass": min, "rim.mass": min, "wheel.inertia": None}, _wheel_mass),
     # The load against the tire's bottoming load k_t (R - r): where a
-    # landing would put the tire on its rim (solve.model.validity_warnings).
+    # landing would put the tire on its rim (solve.validity.validity_warnings).
     CrossCheck("the tire bottomed on its rim", WARNING,
                {"sink_rate": max, "aircraft.mass": max, "aircraft.gravity": max,
                 "aircraft.main_gear_wheels": min, "aircraft.gear_damping": max,

@@ -13,17 +13,17 @@ solving, execution, output or the command line.
 from .campaign import Campaign
 from .grid import Grid
 from .interface import PointDesign
-from .sensitivity import Design
+from .sensitivity import SensitivityDesign
 
 
 def design_of(config) -> PointDesign:
     """The rows a config runs: its :class:`Grid`, its sampled :class:`Campaign`,
-    or its sensitivity analysis's sample (:class:`Design`)."""
+    or its sensitivity analysis's sample (:class:`SensitivityDesign`)."""
     if config.campaign is not None:
         return Campaign.from_config(config)
     if config.sensitivity is not None:
-        return Design.from_config(config)
+        return SensitivityDesign.from_config(config)
     return Grid.from_config(config)
 
 
-__all__ = ["Campaign", "Design", "Grid", "PointDesign", "design_of"]
+__all__ = ["Campaign", "Grid", "PointDesign", "SensitivityDesign", "design_of"]

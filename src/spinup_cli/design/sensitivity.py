@@ -3,7 +3,7 @@
 Sobol' indices from Saltelli's scheme (``samples`` groups of D + 2 rows: the
 rows of two base matrices A and B, and A with each input in turn taken from
 B), or Morris's elementary effects (``samples`` trajectories of D + 1 rows,
-one input moved at a time on a grid of ``levels``). :class:`Design` gives
+one input moved at a time on a grid of ``levels``). :class:`SensitivityDesign` gives
 those rows the interface of a :class:`~.grid.Grid`, a row a landing and each
 landing at every compare level, so chunks, workers, checkpoints, resume and
 Dask run it as they run a campaign. SALib is an optional dependency
@@ -70,7 +70,7 @@ def sample_warnings(spec):
     return METHODS[spec.method].sample_warnings(spec.samples)
 
 
-class Design(Campaign):
+class SensitivityDesign(Campaign):
     """The rows of a sensitivity analysis; the interface of a
     :class:`~spinup_cli.design.grid.Grid`, laid out as a campaign's (``spec`` is a
     :class:`~spinup_cli.config.SensitivitySpec`)."""

@@ -67,7 +67,7 @@ class Bar:
         class Unmonitored(tqdm):
             # tqdm's monitor is a thread (it unsticks bars updated rarely, and
             # ours is updated every chunk); a thread in this process would keep
-            # the sweep from forking its workers (chunks.start_method).
+            # the sweep from forking its workers (local.start_method).
             monitor_interval = 0
 
         self._bar = Unmonitored(

@@ -8,8 +8,9 @@ from typing import TYPE_CHECKING
 from ..columns import output_columns
 from ..config.load import as_config
 from ..design import design_of
-from ..execution.chunks import ChunkPlan, LocalProcesses, PendingChunks
+from ..execution.chunks import ChunkPlan, PendingChunks
 from ..execution.interface import Backend, ProgressMeter
+from ..execution.local import LocalProcesses
 from ..execution.progress import Silent
 from ..solve.points import Problem
 
@@ -51,7 +52,7 @@ def sweep(
     BackendUnavailable
         The backend cannot start.
     ChunksLost
-        It stopped part-way (:mod:`spinup_cli.execution.chunks`).
+        It stopped part-way (:mod:`spinup_cli.execution.local`).
     """
     import pandas as pd
 

@@ -23,14 +23,9 @@ import pyarrow.parquet as pq
 from ..columns import output_columns
 from ..config.load import as_config
 from ..design import design_of
-from ..execution.chunks import (
-    BackendUnavailable,
-    ChunkPlan,
-    ChunksLost,
-    LocalProcesses,
-    PendingChunks,
-)
+from ..execution.chunks import BackendUnavailable, ChunkPlan, ChunksLost, PendingChunks
 from ..execution.interface import Backend, ProgressMeter
+from ..execution.local import LocalProcesses
 from ..execution.progress import Silent
 from ..output.checkpoints import add_metadata, check_complete
 from ..output.files import (
