@@ -13,7 +13,8 @@ def aircraft():
 
     A config takes a preset with [aircraft] preset = "A320" (any case), or
     --set aircraft.preset=A320; its own keys, then --set, override it
-    (docs/aircraft.md).
+    (docs/aircraft.md). `show baseline` shows the paper's Boeing 747-400,
+    whose values every config takes by default.
 
     Example: spinup aircraft show A320 --json
     """
@@ -22,7 +23,8 @@ def aircraft():
 @aircraft.command("list")
 def list_presets():
     """One preset a line: designator, name, maximum landing mass, main-gear
-    wheels, main tire size."""
+    wheels, main tire size. The paper's case, every config's defaults, is
+    no preset: `spinup aircraft show baseline` shows it."""
     from ..aircraft import presets
 
     for name in presets.names():
@@ -56,10 +58,17 @@ def show_preset(name, as_json):
     derived ones marked; then the design values the derivation states, and
     the inputs it starts from.
 
+    NAME "baseline" is the paper's case (Alroqi & Wang 2015, a Boeing
+    747-400): the default of every config key it lists, each with its unit
+    and source, as configs/baseline.toml writes them out.
+
     Example: spinup aircraft show A320 --json
     """
-    from ..aircraft import presets
+    from ..aircraft import baseline, presets
 
+    if baseline.is_named(name):
+        _show_baseline(baseline.load(), as_json)
+        return
     try:
         preset = presets.load(name)
     except presets.UnknownPreset as exc:
@@ -78,3 +87,15 @@ def show_preset(name, as_json):
         click.echo()
         for line in _lines(title, entries):
             click.echo(line)
+
+
+def _show_baseline(paper, as_json):
+    """The baseline as a preset is shown: its values, with units and sources."""
+    if as_json:
+        click.echo(json.dumps(paper.as_data(), indent=2))
+        return
+    click.echo(f"{paper.name}: {paper.title}")
+    click.echo(paper.description)
+    click.echo()
+    for line in _lines("parameters (config keys: every config's defaults)", paper.parameters):
+        click.echo(line)

@@ -2,8 +2,10 @@
 
 Every table forbids unknown keys (a typo must not fall back to a default
 silently), numbers are strict and finite (a string, a boolean or ``inf`` is
-not a mass), and every missing key takes the Boeing 747-400 baseline
-(docs/configuration.md lists them all).
+not a mass), and every missing key takes the Boeing 747-400 baseline, whose
+values, units and sources are the data file ``aircraft/baseline.toml``
+(:func:`~spinup_cli.aircraft.baseline.default`; docs/configuration.md lists
+them all).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from pydantic import (
 )
 
 from ..aircraft import presets
+from ..aircraft.baseline import default
 from ..axes import AXES, MAX_POINTS, AxisRange, check_axis_value
 from ..physics.certification import APPENDIX_D_FRICTION
 from .cross import WHOLE_CONFIG, failed_check
@@ -45,14 +48,15 @@ class Aircraft(_Table):
     # The preset the table's missing keys come from (docs/aircraft.md), by its
     # ICAO designator in any case; kept as the designator.
     preset: str | None = None
-    name: str = "Boeing 747-400"
-    mass: float = Field(295743.0, gt=0)  # kg
-    main_gear_wheels: int = Field(16, ge=1)
-    gear_stiffness: float = Field(5.0e6, gt=0)  # N/m, all struts together
-    gear_damping: float = Field(5.473e6, ge=0)  # N s/m
+    name: str = default("aircraft", "name")
+    mass: float = Field(default("aircraft", "mass"), gt=0)  # kg
+    main_gear_wheels: int = Field(default("aircraft", "main_gear_wheels"), ge=1)
+    # N/m and N s/m: all main-gear struts together
+    gear_stiffness: float = Field(default("aircraft", "gear_stiffness"), gt=0)
+    gear_damping: float = Field(default("aircraft", "gear_damping"), ge=0)
     # kg, all legs: axles, wheels, tires, brakes (vertical_load = "tire"; docs/model.md)
-    unsprung_mass: float = Field(6000.0, gt=0)
-    gravity: float = Field(9.81, gt=0)  # m/s^2
+    unsprung_mass: float = Field(default("aircraft", "unsprung_mass"), gt=0)
+    gravity: float = Field(default("aircraft", "gravity"), gt=0)  # m/s^2
 
     @field_validator("preset")
     @classmethod
@@ -67,15 +71,15 @@ class Strut(_Table):
 
 
 class Tire(_Table):
-    radius: float = Field(0.622, gt=0)  # m, unloaded
-    mass: float = Field(110.0, ge=0)  # kg
-    vertical_stiffness: float = Field(1.7e6, gt=0)  # N/m
+    radius: float = Field(default("tire", "radius"), gt=0)  # m, unloaded
+    mass: float = Field(default("tire", "mass"), ge=0)  # kg
+    vertical_stiffness: float = Field(default("tire", "vertical_stiffness"), gt=0)  # N/m
     tread_density: float | None = Field(None, gt=0)  # kg/m^3: adds the rubber mass worn
 
 
 class Rim(_Table):
-    radius: float = Field(0.255, ge=0)  # m
-    mass: float = Field(74.4, ge=0)  # kg
+    radius: float = Field(default("rim", "radius"), ge=0)  # m
+    mass: float = Field(default("rim", "mass"), ge=0)  # kg
 
 
 class Wheel(_Table):
@@ -83,12 +87,12 @@ class Wheel(_Table):
 
 
 class Friction(_Table):
-    sigma0: float = Field(1.0, gt=0)  # 1/m
-    sigma1: float = Field(0.1487, ge=0)  # s/m
-    sigma2: float = Field(0.0038, ge=0)  # s/m
-    mu_coulomb: float = Field(0.5, gt=0)
-    mu_static: float = Field(0.9, gt=0)
-    stribeck_velocity: float = Field(12.5, gt=0)  # m/s
+    sigma0: float = Field(default("friction", "sigma0"), gt=0)  # 1/m
+    sigma1: float = Field(default("friction", "sigma1"), ge=0)  # s/m
+    sigma2: float = Field(default("friction", "sigma2"), ge=0)  # s/m
+    mu_coulomb: float = Field(default("friction", "mu_coulomb"), gt=0)
+    mu_static: float = Field(default("friction", "mu_static"), gt=0)
+    stribeck_velocity: float = Field(default("friction", "stribeck_velocity"), gt=0)  # m/s
 
 
 class Model(_Table):
@@ -118,13 +122,13 @@ class Model(_Table):
 
 
 class Solver(_Table):
-    method: Literal["adaptive", "fixed"] = "adaptive"
-    duration: float = Field(2.0, gt=0)  # s
-    rtol: float = Field(1e-3, gt=0)
-    atol: float = Field(1e-3, gt=0)
-    min_step: float = Field(1e-6, gt=0)  # s
-    max_step: float = Field(1e-3, gt=0)  # s
-    step: float = Field(1e-4, gt=0)  # s, for method = "fixed"
+    method: Literal["adaptive", "fixed"] = default("solver", "method")
+    duration: float = Field(default("solver", "duration"), gt=0)  # s
+    rtol: float = Field(default("solver", "rtol"), gt=0)
+    atol: float = Field(default("solver", "atol"), gt=0)
+    min_step: float = Field(default("solver", "min_step"), gt=0)  # s
+    max_step: float = Field(default("solver", "max_step"), gt=0)  # s
+    step: float = Field(default("solver", "step"), gt=0)  # s, for method = "fixed"
     # Accepted and rejected steps one landing may take before it fails: a
     # landing that cannot finish (a tolerance it cannot meet, a duration
     # far too long) ends with a status instead of running for ever.
@@ -136,9 +140,9 @@ class Solver(_Table):
 
 
 class Landing(_Table):
-    slip_ratio: float = 1.0
-    touchdown_speed: float = 75.6  # m/s
-    sink_rate: float = 2.0  # m/s
+    slip_ratio: float = default("landing", "slip_ratio")
+    touchdown_speed: float = default("landing", "touchdown_speed")  # m/s
+    sink_rate: float = default("landing", "sink_rate")  # m/s
 
     @field_validator("slip_ratio", "touchdown_speed", "sink_rate", mode="before")
     @classmethod
