@@ -87,7 +87,7 @@ def iterate_interruptibly(items, abort, ahead=2):
     if threading.current_thread() is not threading.main_thread():
         yield from items
         return
-    handed = queue.Queue(maxsize=ahead)
+    handed: queue.Queue = queue.Queue(maxsize=ahead)
 
     def hand(kind, value):
         while not abort.is_set():

@@ -30,7 +30,7 @@ def _targets(spec):
         return [(output, output, 0, None) for output in spec.outputs]
     key, levels = spec.compare
     named = [label(key, {}, v) for v in levels]
-    targets = [
+    targets: list[tuple[str, str, int, int | None]] = [
         (f"{output} at {named[k]}", output, k, None)
         for output in spec.outputs
         for k in range(len(levels))

@@ -65,7 +65,7 @@ def _number(condition, axis, text, present):
     rounded = []
     if written.is_finite():
         # Half a unit of the last digit written, widened by a float's rounding of it.
-        half = 0.5 * 10.0 ** written.as_tuple().exponent * (1 + 1e-9)
+        half = 0.5 * 10.0 ** int(written.as_tuple().exponent) * (1 + 1e-9)
         digits = len(written.as_tuple().digits)
         rounded = [
             v

@@ -235,7 +235,7 @@ def _units(units, names):
 
 def _grid_summary(frame, ok, results, axes, units):
     good = frame[ok]
-    columns = {}
+    columns: dict[str, dict] = {}
     for name in results:
         values = good[name]
         finite = values[np.isfinite(values)]

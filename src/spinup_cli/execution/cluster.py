@@ -18,6 +18,7 @@ import platform
 import uuid
 from concurrent.futures import CancelledError
 from importlib.metadata import version
+from typing import Any
 
 from .. import __version__
 from .chunks import BackendUnavailable, ChunksLost, solve_chunk
@@ -78,7 +79,7 @@ class DaskCluster:
         self.address = address
         self.scheduler_file = scheduler_file
         self.worker_wait = worker_wait
-        self.client = None
+        self.client: Any = None  # a distributed.Client while open
         self.identity = None
 
     def __str__(self):

@@ -159,7 +159,7 @@ class LocalProcesses:
         lanes = {here: (solve_here, 2), there: (_solve_chunk_in_worker, 2 * (self.workers - 1))}
         starts = [there, here] if method == "fork" else [here, there]
         queue = iter(chunks)
-        pending = {}  # future -> its executor
+        pending: dict = {}  # future -> its executor
 
         def refill(executor):
             solve, depth = lanes[executor]

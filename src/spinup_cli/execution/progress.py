@@ -82,6 +82,7 @@ class Bar:
     def update(self, points):
         if self._bar is None:
             self.start(0)
+        assert self._bar is not None  # start made it
         self._bar.update(points)
 
     def close(self):

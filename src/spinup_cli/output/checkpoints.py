@@ -110,7 +110,9 @@ class Checkpoints:
     @staticmethod
     def _read(path, table_schema=None):
         data = path.read_bytes()
-        expected = Checkpoints.NAME.fullmatch(path.name).group(2)
+        named = Checkpoints.NAME.fullmatch(path.name)
+        assert named is not None, path  # only files of a checkpoint's name are read
+        expected = named.group(2)
         if hashlib.sha256(data).hexdigest()[:16] != expected:
             raise DamagedCheckpoint(
                 f"its bytes ({len(data)}) are not those written (SHA-256 differs)"

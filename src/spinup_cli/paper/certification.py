@@ -30,7 +30,7 @@ def certification_cases(baseline):
     F_Vmax and the time of that peak as its t_s: the appendix's assumption
     laid over the gear's own load.
     """
-    cases = {}
+    cases: dict[str, list[dict]] = {}
     for label, load in MODELS.items():
         rows = []
         for i, sink in enumerate(SINK_RATES):

@@ -87,6 +87,7 @@ def needed(problem):
     from ..core.types import TwoMassModel
     from .points import varies_by_landing
 
+    kinds: tuple[str, ...]
     if "model.vertical_load" in problem.parameters:
         kinds = KINDS
     else:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -26,7 +26,7 @@ class LandingResult:
     """What :func:`run_landing` returns."""
 
     summary: dict  # sweep column name -> Python scalar
-    history: object  # pandas.DataFrame of HISTORY_COLUMNS on the accepted steps, or None
+    history: Any  # pandas.DataFrame of HISTORY_COLUMNS on the accepted steps, or None
     derived: dict  # solve.model.derived_values of the config
 
 
