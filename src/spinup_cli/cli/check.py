@@ -51,10 +51,10 @@ def check(config_path, overrides, points):
     Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
     """
     from ..columns import output_columns
-    from ..config.sampled import in_bytes
     from ..design import design_of
     from ..output.schema import counted, row_bytes
     from ..solve.model import DERIVED_UNITS, derived_values, validity_warnings
+    from ..text import in_bytes
 
     config = load_config_or_exit(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))

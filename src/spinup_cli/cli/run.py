@@ -132,7 +132,8 @@ def _check_history_size(config):
     control's floor; the kernel holds them whole, a float64 each column.
     """
     from ..columns import HISTORY_UNITS
-    from ..config.sampled import in_bytes, physical_memory
+    from ..config.sampled import physical_memory
+    from ..text import in_bytes
 
     solver = config.solver
     key = _shortest_step(solver)

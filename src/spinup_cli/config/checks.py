@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import difflib
 import itertools
 import math
 
@@ -19,6 +18,7 @@ from ..axes import (
     axis_extremes,
     check_axis_value,
 )
+from ..text import did_you_mean
 from .cross import CROSS_CHECKED
 from .errors import DOCS, ConfigError, key_line, table_errors
 from .locate import describe_error
@@ -51,8 +51,8 @@ def not_sweepable(name):
         return "solver settings are not parameter axes; run one sweep per setting"
     if name == "aircraft.name":
         return "is a label, not a number"
-    near = difflib.get_close_matches(name, list(PARAMETERS), n=1, cutoff=0.6)
-    hint = f"did you mean {near[0]!r}? " if near else ""
+    hint = did_you_mean(name, PARAMETERS)
+    hint = f"{hint} " if hint else ""
     return f"not a parameter that can be swept; {hint}they are listed in {DOCS}"
 
 

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import difflib
 import re
 
+from ..text import did_you_mean
 from .cross import CHECKED_TOGETHER
 from .errors import DOCS, ConfigError, find_line, set_of
 from .tables import Config
@@ -20,8 +20,8 @@ def _unknown_key(table, key):
             (t for t in getattr(model, "__args__", (model,)) if isinstance(t, type)), model
         )
         where, name, valid = f"[{table}]", key, list(model.model_fields)
-    near = difflib.get_close_matches(name, valid, n=1, cutoff=0.6)
-    hint = f"did you mean {near[0]!r}? " if near else ""
+    hint = did_you_mean(name, valid)
+    hint = f"{hint} " if hint else ""
     return (
         f"unknown key in {where if key else 'the top level'}; {hint}"
         f"valid: {', '.join(valid)} (see {DOCS})"

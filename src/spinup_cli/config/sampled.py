@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import difflib
 import os
 
 from ..axes import AXES, MAX_POINTS, PARAMETERS
+from ..text import did_you_mean, in_bytes
 from .checks import (
     check_corners,
     dotted_entries,
@@ -38,8 +38,8 @@ def refuse_unknown(raw, table, valid, fail):
     if dot and head in valid:  # a quoted "inputs.x": one key, not x in [table.inputs]
         hint = f"write {rest!r} in [{table}.{head}]; "
     else:
-        near = difflib.get_close_matches(key, list(valid), n=1, cutoff=0.6)
-        hint = f"did you mean {near[0]!r}? " if near else ""
+        hint = did_you_mean(key, valid)
+        hint = f"{hint} " if hint else ""
     raise fail(
         f"{table}.{key}",
         f"unknown key in [{table}]; {hint}valid: {', '.join(valid)} (see {DOCS})",
@@ -109,15 +109,6 @@ def physical_memory():
     except (AttributeError, ValueError, OSError):
         return None
     return pages * size if pages > 0 and size > 0 else None
-
-
-def in_bytes(count):
-    """A number of bytes in words: 48 TiB."""
-    for unit, size in (("EiB", 2**60), ("PiB", 2**50), ("TiB", 2**40), ("GiB", 2**30),
-                       ("MiB", 2**20), ("KiB", 2**10)):  # fmt: skip
-        if count >= size:
-            return f"{count / size:.3g} {unit}"
-    return f"{count} bytes"
 
 
 def table_width(config, inputs, compare):

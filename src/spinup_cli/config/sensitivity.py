@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 
 from pydantic import ValidationError
 
 from ..axes import AXES, INTEGER_AXES, PARAMETERS, STRING_AXES
+from ..text import did_you_mean, in_bytes
 from . import sampled
 from .checks import dotted_entries, key_check, not_sweepable
 from .cross import CROSS_CHECKED
@@ -16,7 +16,6 @@ from .errors import ConfigError, find_line, table_errors
 from .sampled import (
     check_rows,
     check_sampled,
-    in_bytes,
     parse_compare,
     refuse_unknown,
     table_width,
@@ -191,8 +190,8 @@ def _input_range(spec):
     """``(min, max)`` of an analysis input's ``{ min = ..., max = ... }``; ValueError otherwise."""
     if not isinstance(spec, dict) or set(spec) != {"min", "max"}:
         unknown = sorted(set(spec) - {"min", "max"}) if isinstance(spec, dict) else []
-        near = [difflib.get_close_matches(k, ["min", "max"], n=1) for k in unknown]
-        hint = "".join(f"; did you mean {n[0]!r}?" for n in near[:1] if n)
+        hint = did_you_mean(unknown[0], ("min", "max")) if unknown else ""
+        hint = f"; {hint}" if hint else ""
         extra = f" (unknown: {', '.join(unknown)}{hint})" if unknown else ""
         raise ValueError("give its range as { min = ..., max = ... }" + extra)
     try:

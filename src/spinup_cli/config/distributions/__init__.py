@@ -10,12 +10,12 @@ new class here and nothing elsewhere.
 
 from __future__ import annotations
 
-import difflib
 from typing import Annotated
 
 from pydantic import Field, TypeAdapter, ValidationError
 
-from ..checks import CROSS_CHECKED
+from ...text import closest, did_you_mean
+from ..cross import CROSS_CHECKED
 from .base import Distribution, RangeSpec
 from .continuous import Lognormal, Normal, Triangular, Uniform, Weibull
 from .discrete import Choice, Empirical
@@ -44,8 +44,8 @@ def _spec_error(kind, spec, error):
     takes = [key for keys in DISTRIBUTIONS[kind].keys() for key in keys]
     unknown = [e["loc"][-1] for e in errors if e["type"] == "extra_forbidden"]
     if unknown:
-        near = difflib.get_close_matches(unknown[0], takes, n=1, cutoff=0.6)
-        hint = f"; did you mean {near[0]!r}?" if near else ""
+        hint = did_you_mean(unknown[0], takes)
+        hint = f"; {hint}" if hint else ""
         return (
             f"a {kind} distribution takes {', '.join(takes)}; "
             f"unknown: {', '.join(sorted(unknown))}{hint}"
@@ -76,7 +76,7 @@ def parse_distribution(name, spec, check, base):
     config's path, which an empirical input's file is relative to.
     """
     if "distribution" not in spec:
-        near = difflib.get_close_matches("distribution", list(spec), n=1, cutoff=0.6)
+        near = closest("distribution", spec)
         hint = f" ({near[0]!r} looks like a typo of it)" if near else ""
         raise ValueError(
             f"the key distribution is missing{hint}: give distribution = one of "
