@@ -20,7 +20,7 @@ from ..axes import (
 )
 from ..text import did_you_mean
 from .cross import CROSS_CHECKED
-from .errors import DOCS, ConfigError, key_line, table_errors
+from .errors import DOCS, ConfigError, ConfigText, key_line
 from .locate import describe_error
 from .tables import Config, axis_values
 
@@ -56,7 +56,7 @@ def not_sweepable(name):
     return f"not a parameter that can be swept; {hint}they are listed in {DOCS}"
 
 
-def parameter_check(name, data, text, source):
+def parameter_check(name, data, ctx):
     """check(value) for axis ``name``: the value as its own table validates it."""
     table, _, key = name.partition(".")
     model = Config.model_fields[table].annotation
@@ -68,28 +68,28 @@ def parameter_check(name, data, text, source):
         except ValidationError as exc:
             error = exc.errors()[0]
             error = {**error, "loc": (table, *error["loc"])}
-            raise ValueError(describe_error(error, text, source).message) from None
+            raise ValueError(describe_error(error, ctx).message) from None
         return getattr(validated, key)
 
     return check
 
 
-def parameter_axes(parameters, data, text, source, given):
+def parameter_axes(parameters, data, ctx):
     """Validate the parameter axes: dotted name -> values, in the order written."""
     axes = {}
     for name, raw in parameters:
         where = f'sweep."{name}"'
 
         def fail(message, name=name, where=where):
-            if f"sweep.{name}" in given:
-                return ConfigError(f"--set {given[f'sweep.{name}']}", None, message)
-            return ConfigError(source, where, message, key_line(text, "sweep", name))
+            if f"sweep.{name}" in ctx.given:
+                return ConfigError(f"--set {ctx.given[f'sweep.{name}']}", None, message)
+            return ConfigError(ctx.source, where, message, key_line(ctx.text, "sweep", name))
 
         if name not in PARAMETERS:
             raise fail(not_sweepable(name))
         if name in axes:
             raise fail("given twice; give each parameter axis once")
-        check = parameter_check(name, data, text, source)
+        check = parameter_check(name, data, ctx)
         ranges = name not in STRING_AXES and name not in INTEGER_AXES
         try:
             axes[name] = axis_values(name, raw, check, ranges)
@@ -121,7 +121,7 @@ def check_corners(data, ends, blame):
         try:
             Config.model_validate({**data, **changed})
         except ValidationError as exc:
-            return describe_error(exc.errors()[0], "", "").message
+            return describe_error(exc.errors()[0], ConfigText()).message
         return None
 
     for corner in itertools.product(*(ends[name] for name in crossed)) if crossed else ():
@@ -147,16 +147,15 @@ def value_extremes(name, values):
     return [(low, f"{name} = {low:g}")] + ([(high, f"{name} = {high:g}")] if high != low else [])
 
 
-def check_grid(config, data, axes, text, source, given):
+def check_grid(config, data, axes, ctx):
     """A grid valid at every corner of its parameter axes, and small enough
     to be indexed, its parameter axes included."""
-    fail = table_errors(text, source, "sweep", given)
 
     def blame(names, message):
         if len(names) == 1:
-            return fail(f'sweep."{names[0]}"', message, "sweep", names[0])
-        setting = next((f"sweep.{n}" for n in names if f"sweep.{n}" in given), None)
-        return fail(setting or "sweep", message)
+            return ctx.error(f'sweep."{names[0]}"', message, "sweep", names[0])
+        setting = next((f"sweep.{n}" for n in names if f"sweep.{n}" in ctx.given), None)
+        return ctx.error(setting or "sweep", message)
 
     crossed = {name: values for name, values in axes.items() if name in CROSS_CHECKED}
     check_corners(
@@ -165,18 +164,18 @@ def check_grid(config, data, axes, text, source, given):
     shape = [len(v) for v in axes.values()] + [len(config.axis(name)) for name in AXES]
     points = math.prod(shape)
     if points > MAX_POINTS:
-        raise fail(
+        raise ctx.error(
             "sweep",
             f"the grid has {points:.3g} points, more than can be indexed ({MAX_POINTS:.3g}); "
             "make its axes shorter",
         )
 
 
-def key_check(name, data, text, source):
+def key_check(name, data, ctx):
     """check(value) for a landing axis or a parameter, as [sweep] validates it."""
     if name in AXES:
         return lambda value: check_axis_value(name, value)
-    return parameter_check(name, data, text, source)
+    return parameter_check(name, data, ctx)
 
 
 def dotted_entries(table, is_value):

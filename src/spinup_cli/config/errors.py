@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass, field
 
 
 class ConfigError(ValueError):
@@ -66,20 +67,32 @@ def key_line(text, table, name):
     return find_line(text, table, None)
 
 
-def table_errors(text, source, table, given=None):
-    """fail(where, message, section=table, key=None): a ConfigError at a key's
-    line, or naming the ``--set`` that gave the key (``given``: dotted name ->
-    the --set, from :func:`apply_overrides`), since the file's line does not
-    hold the value in error."""
+@dataclass(frozen=True)
+class ConfigText:
+    """A config as written, for its messages: its TOML ``text``, the
+    ``source`` errors name as its place (a file name), and ``given``: each
+    dotted name a ``--set`` gave -> that --set as written
+    (:func:`~.overrides.apply_overrides`)."""
 
-    def fail(where, message, section=table, key=None):
+    text: str = ""
+    source: str = "<config>"
+    given: dict = field(default_factory=dict)
+
+    def error(self, where, message, section=None, key=None):
+        """The ConfigError of dotted key ``where``: at ``key``'s line in
+        ``[section]`` (the table's line without a key; the section is
+        ``where``'s table unless given), or naming the ``--set`` that gave
+        the key, since the file's line does not hold the value in error."""
         name = where.replace('"', "")
-        setting = set_of(given, name)
+        setting = set_of(self.given, name)
         if setting is not None:
             return ConfigError(
                 f"--set {setting[1]}", None if setting[0] == name else where, message
             )
-        line = find_line(text, section, None) if key is None else key_line(text, section, key)
-        return ConfigError(source, where, message, line)
-
-    return fail
+        section = section or where.partition(".")[0]
+        line = (
+            find_line(self.text, section, None)
+            if key is None
+            else key_line(self.text, section, key)
+        )
+        return ConfigError(self.source, where, message, line)

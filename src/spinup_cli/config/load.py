@@ -5,16 +5,16 @@ from __future__ import annotations
 import os
 import tomllib
 from collections.abc import Iterable
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
-from pydantic import (
-    ValidationError,
-)
+from pydantic import ValidationError
 
 from ..axes import parameter_values
 from .campaign import parse_campaign
 from .checks import check_grid, parameter_axes, split_sweep
-from .errors import ConfigError, find_line
+from .errors import ConfigError, ConfigText, find_line
 from .locate import describe_error
 from .overrides import apply_overrides
 from .preset import merge_preset, overridden_keys, preset_levels_written
@@ -47,62 +47,72 @@ def parse_config(text: str, source: str = "<config>", overrides: Iterable[str] =
         line where it can be found, and what to change.
     """
     text = text.removeprefix("\ufeff")  # a byte-order mark, as some editors write
+    data, given = apply_overrides(_toml(text, source), overrides)
+    written = _Written.split(data, ConfigText(text, str(source), given))
+    config = _with_presets(written)
+    config._text, config._source, config._overrides = text, str(source), tuple(overrides)
+    if config.aircraft.preset is not None:
+        config._preset_overridden = overridden_keys(written.data, config.aircraft.preset)
+    return config
+
+
+def _toml(text, source):
+    """The TOML ``text`` parsed; a ConfigError where it is not TOML."""
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(source, None, f"not valid TOML: {exc}") from None
-    data, given = apply_overrides(data, overrides)
-    data, parameters = split_sweep(data)
-    raw_campaign = data.pop("campaign", None)
-    raw_sensitivity = data.pop("sensitivity", None)
-    present = {
-        "sweep": "sweep" in data,
-        "campaign": raw_campaign is not None,
-        "sensitivity": raw_sensitivity is not None,
-    }
-    kinds = [name for name, given_ in present.items() if given_]
-    if len(kinds) > 1:
-        raise ConfigError(
-            source,
-            None,
-            "a config has [sweep] (a grid), [campaign] (sampled landings) or [sensitivity] "
-            f"(an analysis), not both: this one has [{kinds[0]}] and [{kinds[1]}]",
-            find_line(text, kinds[1], None),
-        )
-    aircraft = data.get("aircraft")
+
+
+@dataclass(frozen=True)
+class _Written:
+    """A config as written, its --set applied, in the parts validated apart:
+    its tables (``data``), the parameter axes of [sweep], its [campaign] and
+    [sensitivity] tables (None where absent), and its text for messages."""
+
+    data: dict
+    parameters: list
+    campaign: Any
+    sensitivity: Any
+    ctx: ConfigText
+
+    @classmethod
+    def split(cls, data, ctx):
+        """``data`` in its parts; a ConfigError where it is more than one kind of run."""
+        data, parameters = split_sweep(data)
+        campaign, sensitivity = data.pop("campaign", None), data.pop("sensitivity", None)
+        written = cls(data, parameters, campaign, sensitivity, ctx)
+        present = {
+            "sweep": "sweep" in data,
+            "campaign": written.campaign is not None,
+            "sensitivity": written.sensitivity is not None,
+        }
+        kinds = [name for name, given in present.items() if given]
+        if len(kinds) > 1:
+            raise ConfigError(
+                ctx.source,
+                None,
+                "a config has [sweep] (a grid), [campaign] (sampled landings) or [sensitivity] "
+                f"(an analysis), not both: this one has [{kinds[0]}] and [{kinds[1]}]",
+                find_line(ctx.text, kinds[1], None),
+            )
+        return written
+
+
+def _with_presets(written):
+    """The config validated: each preset of a fleet is checked as its own
+    sweep would be, corners and all; one without a preset of its own then
+    takes its first level's values as its tables' (its rows take the levels'
+    values, never the baseline's)."""
+    aircraft = written.data.get("aircraft")
     own = isinstance(aircraft, dict) and aircraft.get("preset") is not None
     levels, where = preset_levels_written(
-        parameters, raw_campaign, raw_sensitivity, text, source, given
+        written.parameters, written.campaign, written.sensitivity, written.ctx
     )
-    unmerged = data
-
-    def validated(name):
-        """The config with preset ``name`` (None: its own, if any) under its keys."""
-        merged = merge_preset(unmerged, text, source, given, name)
-        try:
-            config = Config.model_validate(merged)
-        except ValidationError as exc:
-            raise describe_error(exc.errors()[0], text, source, given) from None
-        if raw_campaign is not None:
-            config._campaign = parse_campaign(
-                raw_campaign, config, merged, text, str(source), given
-            )
-        if raw_sensitivity is not None:
-            config._sensitivity = parse_sensitivity(
-                raw_sensitivity, config, merged, text, str(source), given
-            )
-        axes = parameter_axes(parameters, merged, text, str(source), given)
-        check_grid(config, merged, axes, text, str(source), given)
-        config._parameters = axes
-        return config
-
-    # Each preset of a fleet is checked as its own sweep would be, corners and
-    # all; one without a preset of its own then takes its first level's values
-    # as its tables' (its rows take the levels' values, never the baseline's).
     variants = {}
     for level in levels:
         try:
-            variants[level] = validated(level)
+            variants[level] = _validated(written, level)
         except ConfigError as exc:
             raise ConfigError(
                 exc.source,
@@ -110,11 +120,26 @@ def parse_config(text: str, source: str = "<config>", overrides: Iterable[str] =
                 f"with the preset {level} (of {where}): {exc.message}",
                 exc.line,
             ) from None
-    config = validated(None) if own or not levels else variants[levels[0]]
-    config._text, config._source, config._overrides = text, str(source), tuple(overrides)
+    config = _validated(written, None) if own or not levels else variants[levels[0]]
     config._preset_levels = {level: parameter_values(v) for level, v in variants.items()}
-    if config.aircraft.preset is not None:
-        config._preset_overridden = overridden_keys(unmerged, config.aircraft.preset)
+    return config
+
+
+def _validated(written, preset):
+    """The config with ``preset`` (None: its own, if any) under its keys."""
+    ctx = written.ctx
+    merged = merge_preset(written.data, ctx, preset)
+    try:
+        config = Config.model_validate(merged)
+    except ValidationError as exc:
+        raise describe_error(exc.errors()[0], ctx) from None
+    if written.campaign is not None:
+        config._campaign = parse_campaign(written.campaign, config, merged, ctx)
+    if written.sensitivity is not None:
+        config._sensitivity = parse_sensitivity(written.sensitivity, config, merged, ctx)
+    axes = parameter_axes(written.parameters, merged, ctx)
+    check_grid(config, merged, axes, ctx)
+    config._parameters = axes
     return config
 
 

@@ -28,7 +28,10 @@ def _unknown_key(table, key):
     )
 
 
-def describe_error(error, text, source, overrides=None):
+def describe_error(error, ctx):
+    """pydantic's ``error`` as the ConfigError of the config ``ctx`` (a
+    :class:`~.errors.ConfigText`): at its key's line, or its ``--set``."""
+    overrides = ctx.given
     loc = [str(part) for part in error["loc"]]
     table, key = (loc[0], loc[1] if len(loc) > 1 else None) if loc else (None, None)
     message = error["msg"].removeprefix("Value error, ")
@@ -59,7 +62,7 @@ def describe_error(error, text, source, overrides=None):
         setting = next(((n, o) for n, o in overrides.items() if n in keys), None)
     if setting is not None:
         return ConfigError(f"--set {setting[1]}", None if setting[0] == name else name, message)
-    line = find_line(text, table, key) if table else None
+    line = find_line(ctx.text, table, key) if table else None
     if line is None and table and key:
-        line = find_line(text, table, None)
-    return ConfigError(source, name, message, line)
+        line = find_line(ctx.text, table, None)
+    return ConfigError(ctx.source, name, message, line)

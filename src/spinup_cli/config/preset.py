@@ -9,10 +9,9 @@ from __future__ import annotations
 
 from ..aircraft import presets
 from ..axes import PRESET_AXIS
-from .errors import table_errors
 
 
-def merge_preset(data, text, source, given, name=None):
+def merge_preset(data, ctx, name=None):
     """``data`` with the values of its [aircraft] preset (or of ``name``)
     under its own, and the preset kept as its designator; ``data`` itself
     where it names none. Raise ConfigError for an unknown name (exit 2)."""
@@ -24,9 +23,7 @@ def merge_preset(data, text, source, given, name=None):
     try:
         preset = presets.load(name)
     except presets.UnknownPreset as exc:
-        raise table_errors(text, source, "aircraft", given)(
-            "aircraft.preset", str(exc), "aircraft", "preset"
-        ) from None
+        raise ctx.error("aircraft.preset", str(exc), "aircraft", "preset") from None
     merged = dict(data)
     for table, values in preset.config_values().items():
         own = merged.get(table, {})
@@ -50,7 +47,7 @@ def overridden_keys(data, name):
     )
 
 
-def preset_levels_written(parameters, raw_campaign, raw_sensitivity, text, source, given):
+def preset_levels_written(parameters, raw_campaign, raw_sensitivity, ctx):
     """``(levels, where)``: the presets of an aircraft.preset axis (among
     ``parameters``, the [sweep]'s (name, value) pairs) or compare key, as
     designators in the order written, and that key's dotted place; ((), None)
@@ -69,5 +66,4 @@ def preset_levels_written(parameters, raw_campaign, raw_sensitivity, text, sourc
     try:
         return tuple(presets.find(level) for level in levels), where
     except presets.UnknownPreset as exc:
-        fail = table_errors(text, source, section, given)
-        raise fail(where, str(exc), section, PRESET_AXIS) from None
+        raise ctx.error(where, str(exc), section, PRESET_AXIS) from None

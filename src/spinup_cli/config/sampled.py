@@ -18,17 +18,19 @@ from .errors import DOCS, set_of
 from .tables import axis_values
 
 
-def whole_number(raw, table, key, least, default, fail):
+def whole_number(raw, table, key, least, default, ctx):
     """A whole number >= ``least`` at ``raw[key]`` (``default`` if absent; None: required)."""
     value = raw.get(key, default)
     if value is None:
-        raise fail(f"{table}.{key}", f"is missing: give it, a whole number >= {least}")
+        raise ctx.error(f"{table}.{key}", f"is missing: give it, a whole number >= {least}")
     if isinstance(value, bool) or not isinstance(value, int) or value < least:
-        raise fail(f"{table}.{key}", f"must be a whole number >= {least}, got {value!r}", key=key)
+        raise ctx.error(
+            f"{table}.{key}", f"must be a whole number >= {least}, got {value!r}", key=key
+        )
     return value
 
 
-def refuse_unknown(raw, table, valid, fail):
+def refuse_unknown(raw, table, valid, ctx):
     """Refuse a key of [table] not in ``valid``, naming the nearest valid one."""
     unknown = [key for key in raw if key not in valid]
     if not unknown:
@@ -40,14 +42,14 @@ def refuse_unknown(raw, table, valid, fail):
     else:
         hint = did_you_mean(key, valid)
         hint = f"{hint} " if hint else ""
-    raise fail(
+    raise ctx.error(
         f"{table}.{key}",
         f"unknown key in [{table}]; {hint}valid: {', '.join(valid)} (see {DOCS})",
         key=key,
     )
 
 
-def parse_compare(raw_compare, table, inputs, data, text, source, fail):
+def parse_compare(raw_compare, table, inputs, data, ctx):
     """The ``[TABLE.compare]`` of a campaign or an analysis: ``(key, levels)``, or ()."""
     if raw_compare is None:
         return ()
@@ -56,13 +58,13 @@ def parse_compare(raw_compare, table, inputs, data, text, source, fail):
         dotted_entries(raw_compare, lambda value: False) if isinstance(raw_compare, dict) else []
     )
     if len(pairs) != 1:
-        raise fail(section, "give exactly one key, its levels a list", section)
+        raise ctx.error(section, "give exactly one key, its levels a list", section)
     ((key, levels),) = pairs
     where = f'{section}."{key}"'
     if key not in AXES and key not in PARAMETERS:
-        raise fail(where, not_sweepable(key), section, key)
+        raise ctx.error(where, not_sweepable(key), section, key)
     if key in inputs:
-        raise fail(
+        raise ctx.error(
             where,
             "is also an input; a compare key is run at each of its levels for every "
             "landing, so it cannot be sampled too",
@@ -70,15 +72,15 @@ def parse_compare(raw_compare, table, inputs, data, text, source, fail):
             key,
         )
     if not isinstance(levels, list):
-        raise fail(where, "give its levels as a list", section, key)
+        raise ctx.error(where, "give its levels as a list", section, key)
     try:
-        levels = axis_values(key, levels, key_check(key, data, text, source), False)
+        levels = axis_values(key, levels, key_check(key, data, ctx), False)
     except ValueError as exc:
-        raise fail(where, str(exc), section, key) from None
+        raise ctx.error(where, str(exc), section, key) from None
     return (key, levels)
 
 
-def check_sampled(data, ends, compare, table, fail, given):
+def check_sampled(data, ends, compare, table, ctx):
     """The corners of a campaign's or an analysis's inputs and compare levels
     (:func:`check_corners`), a corner's error at the input that makes it, or
     the --set that gave one."""
@@ -93,11 +95,11 @@ def check_sampled(data, ends, compare, table, fail, given):
 
     def blame(names, message):
         if len(names) > 1:  # the one a --set gave, if any: what changed
-            names = [n for n in names if set_of(given, f"{sections[n]}.{n}")] or [None]
+            names = [n for n in names if set_of(ctx.given, f"{sections[n]}.{n}")] or [None]
         name = names[0]
         if name is None:
-            return fail(f"{table}.inputs", message, f"{table}.inputs")
-        return fail(f'{sections[name]}."{name}"', message, sections[name], name)
+            return ctx.error(f"{table}.inputs", message, f"{table}.inputs")
+        return ctx.error(f'{sections[name]}."{name}"', message, sections[name], name)
 
     check_corners(data, {name: e for name, e in ends.items() if e}, blame)
 
@@ -121,7 +123,7 @@ def table_width(config, inputs, compare):
     return 1 + len(names) + sum(c not in names for c in result_columns(config, varied))
 
 
-def check_rows(landings, rows, levels, columns, key, reader, fail):
+def check_rows(landings, rows, levels, columns, key, reader, ctx):
     """Refuse rows that cannot be indexed (int64) or held: the table of
     ``rows`` x ``columns`` numbers of 8 bytes, which ``reader`` holds whole
     (a sampler's design, ``rows`` x its inputs, is smaller), must fit in this
@@ -129,14 +131,14 @@ def check_rows(landings, rows, levels, columns, key, reader, fail):
     counted = landings + (f" x {levels} compare levels = {rows} rows" if levels > 1 else "")
     smaller = f"lower {key}" + (" or the compare levels" if levels > 1 else "")
     if rows > MAX_POINTS:
-        raise fail(
+        raise ctx.error(
             key,
             f"{counted}: more rows than can be indexed ({MAX_POINTS}, int64); {smaller}",
             key=key.rpartition(".")[2],
         )
     memory, size = physical_memory(), rows * columns * 8
     if memory is not None and size > memory:
-        raise fail(
+        raise ctx.error(
             key,
             f"{counted}: their results, {rows} rows x {columns} columns x 8 bytes = "
             f"{in_bytes(size)}, are held whole by {reader}, more than this machine's memory "

@@ -12,7 +12,6 @@ from . import sampled
 from .checks import dotted_entries, key_check, not_sweepable
 from .cross import CROSS_CHECKED
 from .distributions import RangeSpec
-from .errors import ConfigError, find_line, table_errors
 from .sampled import (
     check_rows,
     check_sampled,
@@ -81,32 +80,55 @@ def _version_of(distribution):
         return "not installed"
 
 
-def parse_sensitivity(raw, config, data, text, source, given):
-    """Validate [sensitivity] into a :class:`SensitivitySpec`; raise ConfigError."""
+def parse_sensitivity(raw, config, data, ctx):
+    """Validate [sensitivity] into a :class:`SensitivitySpec`; raise ConfigError.
+
+    config: the config's tables validated; data: them as TOML gave them
+    (a preset merged in); ctx: the :class:`~.errors.ConfigText` its
+    messages name."""
     if not isinstance(raw, dict):
-        raise ConfigError(
-            source, "sensitivity", "must be a table", find_line(text, "sensitivity", None)
-        )
-    fail = table_errors(text, source, "sensitivity", given)
+        raise ctx.error("sensitivity", "must be a table")
     valid = ("method", "samples", "seed", "levels", "outputs", "inputs", "compare")
-    refuse_unknown(raw, "sensitivity", valid, fail)
+    refuse_unknown(raw, "sensitivity", valid, ctx)
+    method, samples, seed, levels = _design(raw, ctx)
+    inputs = _inputs(raw.get("inputs"), data, ctx)
+    compare = parse_compare(raw.get("compare"), "sensitivity", inputs, data, ctx)
+    outputs = _outputs(raw.get("outputs", ["wear"]), config, (*inputs, *compare[:1]), ctx)
+    ends = {
+        name: [(low, f"{name} = {low:g} (the min of its range)"),
+               (high, f"{name} = {high:g} (the max of its range)")]
+        for name, (low, high) in inputs.items()
+        if name in CROSS_CHECKED
+    }  # fmt: skip
+    check_sampled(data, ends, compare, "sensitivity", ctx)
+    spec = SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
+    _check_size(spec, config, ctx)
+    return spec
+
+
+def _design(raw, ctx):
+    """``(method, samples, seed, levels)`` of [sensitivity], each validated."""
     method = raw.get("method", "sobol")
     if method not in METHODS:
-        raise fail(
+        raise ctx.error(
             "sensitivity.method",
             f"must be one of {', '.join(METHODS)} (Sobol' indices or Morris's elementary "
             f"effects), got {method!r}",
             key="method",
         )
-    samples = whole_number(raw, "sensitivity", "samples", 2, 1024, fail)
-    seed = whole_number(raw, "sensitivity", "seed", 0, 0, fail)
+    samples = whole_number(raw, "sensitivity", "samples", 2, 1024, ctx)
+    seed = whole_number(raw, "sensitivity", "seed", 0, 0, ctx)
     if "levels" in raw and not METHODS[method].takes_levels:
-        raise fail("sensitivity.levels", "is Morris's grid levels; give it with method = "
-                   '"morris"', key="levels")  # fmt: skip
-    levels = whole_number(raw, "sensitivity", "levels", 2, 4, fail)
-    raw_inputs = raw.get("inputs")
+        raise ctx.error("sensitivity.levels", "is Morris's grid levels; give it with method = "
+                        '"morris"', key="levels")  # fmt: skip
+    levels = whole_number(raw, "sensitivity", "levels", 2, 4, ctx)
+    return method, samples, seed, levels
+
+
+def _inputs(raw_inputs, data, ctx):
+    """[sensitivity.inputs] validated: name -> (min, max)."""
     if not isinstance(raw_inputs, dict) or not raw_inputs:
-        raise fail(
+        raise ctx.error(
             "sensitivity.inputs",
             'give the inputs to vary, each with its range: "friction.sigma0" = '
             "{ min = 0.5, max = 2.0 }",
@@ -117,62 +139,62 @@ def parse_sensitivity(raw, config, data, text, source, given):
     for name, spec in dotted_entries(raw_inputs, lambda value: set(value) <= {"min", "max"}):
         where = f'{section}."{name}"'
         if name not in AXES and name not in PARAMETERS:
-            raise fail(where, not_sweepable(name), section, name)
+            raise ctx.error(where, not_sweepable(name), section, name)
         if name in STRING_AXES or name in INTEGER_AXES or name == "model.friction_limit":
-            raise fail(
+            raise ctx.error(
                 where,
                 "has no continuous range to sample; compare its values in "
                 "[sensitivity.compare], or run one analysis per value with --set",
                 section,
                 name,
             )
-        check = key_check(name, data, text, source)
+        check = key_check(name, data, ctx)
         try:
             low, high = _input_range(spec)
             inputs[name] = (check(low), check(high))
         except ValueError as exc:
-            raise fail(where, str(exc), section, name) from None
-    compare = parse_compare(raw.get("compare"), "sensitivity", inputs, data, text, source, fail)
-    outputs = raw.get("outputs", ["wear"])
+            raise ctx.error(where, str(exc), section, name) from None
+    return inputs
+
+
+def _outputs(outputs, config, varied, ctx):
+    """[sensitivity] outputs validated: result columns of this config, each once."""
     if not isinstance(outputs, list) or not outputs:
-        raise fail("sensitivity.outputs", "give a list of result columns, e.g. "
-                   '["wear", "spinup_time"]', key="outputs")  # fmt: skip
-    results = _result_columns(config, (*inputs, *compare[:1]))
+        raise ctx.error("sensitivity.outputs", "give a list of result columns, e.g. "
+                        '["wear", "spinup_time"]', key="outputs")  # fmt: skip
+    results = _result_columns(config, varied)
     for output in outputs:
         if output not in results:
-            raise fail(
+            raise ctx.error(
                 "sensitivity.outputs",
                 f"{output!r} is not a result column of this config; give some of "
                 f"{', '.join(results)}",
                 key="outputs",
             )
     if len(set(outputs)) < len(outputs):
-        raise fail("sensitivity.outputs", "names a column twice; each once", key="outputs")
-    ends = {
-        name: [(low, f"{name} = {low:g} (the min of its range)"),
-               (high, f"{name} = {high:g} (the max of its range)")]
-        for name, (low, high) in inputs.items()
-        if name in CROSS_CHECKED
-    }  # fmt: skip
-    check_sampled(data, ends, compare, "sensitivity", fail, given)
-    spec = SensitivitySpec(method, samples, seed, levels, tuple(outputs), inputs, compare)
-    compared = len(compare[1]) if compare else 1
-    group = METHODS[method].design_groups
+        raise ctx.error("sensitivity.outputs", "names a column twice; each once", key="outputs")
+    return outputs
+
+
+def _check_size(spec, config, ctx):
+    """Refuse an analysis whose rows, or Morris's grid of levels, this
+    machine cannot hold (:func:`~.sampled.check_rows`)."""
+    compared = len(spec.compare[1]) if spec.compare else 1
+    group = METHODS[spec.method].design_groups
     check_rows(
-        f"{samples} {group} of {spec.group} landings = {spec.landings} landings",
-        spec.landings * compared, compared, table_width(config, inputs, compare),
-        "sensitivity.samples", "the analysis", fail,
+        f"{spec.samples} {group} of {spec.group} landings = {spec.landings} landings",
+        spec.landings * compared, compared, table_width(config, spec.inputs, spec.compare),
+        "sensitivity.samples", "the analysis", ctx,
     )  # fmt: skip
-    memory, grid = sampled.physical_memory(), levels // 2 * 8
-    if METHODS[method].takes_levels and memory is not None and grid > memory:
-        raise fail(
+    memory, grid = sampled.physical_memory(), spec.levels // 2 * 8
+    if METHODS[spec.method].takes_levels and memory is not None and grid > memory:
+        raise ctx.error(
             "sensitivity.levels",
-            f"{levels} levels: SALib draws each trajectory's start from a grid of levels / 2 "
-            f"numbers, {in_bytes(grid)}, more than this machine's memory "
+            f"{spec.levels} levels: SALib draws each trajectory's start from a grid of "
+            f"levels / 2 numbers, {in_bytes(grid)}, more than this machine's memory "
             f"({in_bytes(memory)}); lower levels",
             key="levels",
         )
-    return spec
 
 
 def _result_columns(config, varied):
