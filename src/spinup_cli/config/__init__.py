@@ -14,12 +14,11 @@ SALib only where a sensitivity method samples or analyses. Nothing of
 designs, solving, execution, output or the command line.
 """
 
-from .campaign import CampaignSpec
 from .distributions import Distribution
 from .errors import DOCS, ConfigError
 from .load import as_config, load_config, parse_config
 from .overrides import apply_overrides, parse_override
-from .sensitivity import SensitivitySpec
+from .specs import CampaignSpec, SensitivitySpec
 from .tables import Config
 
 __all__ = [

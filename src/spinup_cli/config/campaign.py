@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ..axes import AXES, PARAMETERS, PRESET_AXIS
 from .checks import dotted_entries, key_check, not_sweepable
 from .distributions import input_ends, parse_distribution
@@ -15,43 +13,9 @@ from .sampled import (
     table_width,
     whole_number,
 )
+from .specs import CampaignSpec
 
 SAMPLERS = ("random", "sobol", "halton", "lhs")
-
-
-@dataclass(frozen=True)
-class CampaignSpec:
-    """A validated [campaign]: inputs are name -> a :class:`~.distributions.Distribution`
-    or a number."""
-
-    landings: int
-    seed: int
-    sampler: str
-    inputs: dict
-    compare: tuple  # (key, levels) or ()
-
-    @property
-    def names(self):
-        return (*self.inputs, *self.compare[:1])
-
-    def as_data(self):
-        from .distributions import Distribution
-
-        inputs = {}
-        for name, value in self.inputs.items():
-            if isinstance(value, Distribution):
-                inputs[name] = value.as_data()
-            else:
-                inputs[name] = value
-        data = {
-            "landings": self.landings,
-            "seed": self.seed,
-            "sampler": self.sampler,
-            "inputs": inputs,
-        }
-        if self.compare:
-            data["compare"] = {self.compare[0]: list(self.compare[1])}
-        return data
 
 
 def parse_campaign(raw, config, data, ctx):

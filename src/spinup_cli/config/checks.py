@@ -22,7 +22,7 @@ from ..text import did_you_mean
 from .cross import CROSS_CHECKED
 from .errors import DOCS, ConfigError, ConfigText, key_line
 from .locate import describe_error
-from .tables import Config, axis_values
+from .tables import TABLES, Config, axis_values
 
 _LANDING_TABLES = ("landing", "sweep")
 
@@ -188,7 +188,7 @@ def dotted_entries(table, is_value):
     """
     pairs = []
     for key, value in table.items():
-        if isinstance(value, dict) and key in Config.model_fields and not is_value(value):
+        if isinstance(value, dict) and key in TABLES and not is_value(value):
             pairs += [(f"{key}.{sub}", v) for sub, v in value.items()]
         else:
             pairs.append((key, value))

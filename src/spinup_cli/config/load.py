@@ -133,10 +133,13 @@ def _validated(written, preset):
         config = Config.model_validate(merged)
     except ValidationError as exc:
         raise describe_error(exc.errors()[0], ctx) from None
+    sampled = {}
     if written.campaign is not None:
-        config._campaign = parse_campaign(written.campaign, config, merged, ctx)
+        sampled["campaign"] = parse_campaign(written.campaign, config, merged, ctx)
     if written.sensitivity is not None:
-        config._sensitivity = parse_sensitivity(written.sensitivity, config, merged, ctx)
+        sampled["sensitivity"] = parse_sensitivity(written.sensitivity, config, merged, ctx)
+    if sampled:
+        config = Config.model_validate({**merged, **sampled})
     axes = parameter_axes(written.parameters, merged, ctx)
     check_grid(config, merged, axes, ctx)
     config._parameters = axes

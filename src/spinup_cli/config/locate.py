@@ -7,13 +7,13 @@ import re
 from ..text import did_you_mean
 from .cross import CHECKED_TOGETHER
 from .errors import DOCS, ConfigError, find_line, set_of
-from .tables import Config
+from .tables import TABLES, Config
 
 
 def _unknown_key(table, key):
     """What to say of an unknown key: the nearest valid one, and where they are listed."""
     if key is None:
-        where, name, valid = "a table", table, list(Config.model_fields)
+        where, name, valid = "a table", table, list(TABLES)
     else:
         model = Config.model_fields[table].annotation
         model = next(

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from pydantic import ValidationError
 
 from ..axes import AXES, INTEGER_AXES, PARAMETERS, STRING_AXES
@@ -21,63 +19,7 @@ from .sampled import (
     whole_number,
 )
 from .sensitivity_methods import METHODS
-
-
-@dataclass(frozen=True)
-class SensitivitySpec:
-    """A validated [sensitivity]: inputs are name -> (min, max).
-
-    Its rows are SALib's sample matrix, a row a landing, each at every
-    compare level: Sobol' (Saltelli's scheme, first and total order)
-    evaluates ``samples`` groups of D + 2 rows, Morris ``samples``
-    trajectories of D + 1, D the number of inputs.
-    """
-
-    method: str
-    samples: int
-    seed: int
-    levels: int  # Morris's grid levels p
-    outputs: tuple
-    inputs: dict
-    compare: tuple  # (key, levels) or ()
-
-    @property
-    def group(self):
-        """Rows of one Saltelli group or Morris trajectory."""
-        return METHODS[self.method].group(len(self.inputs))
-
-    @property
-    def landings(self):
-        return self.samples * self.group
-
-    @property
-    def names(self):
-        return (*self.inputs, *self.compare[:1])
-
-    def as_data(self):
-        data = {
-            "method": self.method,
-            "samples": self.samples,
-            "seed": self.seed,
-            "outputs": list(self.outputs),
-            "inputs": {name: {"min": lo, "max": hi} for name, (lo, hi) in self.inputs.items()},
-            # The rows are SALib's: another version may sample other points.
-            "sampler": f"SALib {_version_of('SALib')}",
-        }
-        if METHODS[self.method].takes_levels:
-            data["levels"] = self.levels
-        if self.compare:
-            data["compare"] = {self.compare[0]: list(self.compare[1])}
-        return data
-
-
-def _version_of(distribution):
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version(distribution)
-    except PackageNotFoundError:
-        return "not installed"
+from .specs import SensitivitySpec
 
 
 def parse_sensitivity(raw, config, data, ctx):

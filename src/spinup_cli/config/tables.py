@@ -27,6 +27,7 @@ from ..aircraft import presets
 from ..axes import AXES, MAX_POINTS, AxisRange, check_axis_value
 from ..physics.certification import APPENDIX_D_FRICTION
 from .cross import WHOLE_CONFIG, failed_check
+from .specs import CampaignSpec, SensitivitySpec
 
 
 class _Table(BaseModel):
@@ -228,12 +229,15 @@ class Config(_Table):
     landing: Landing = Landing()
     sweep: Sweep | None = None
     output: Output = Output()
+    # What its rows sample, if not a grid: its [campaign] or [sensitivity],
+    # each validated from its table apart (.campaign, .sensitivity), since its
+    # checks read the tables above validated.
+    campaign: CampaignSpec | None = None
+    sensitivity: SensitivitySpec | None = None
     _text: str | None = PrivateAttr(None)  # the TOML it was read from, if any
     _source: str | None = PrivateAttr(None)  # the file it was read from, if any
     _overrides: tuple = PrivateAttr(())  # the --set KEY=VALUE applied over it
     _parameters: dict = PrivateAttr(default_factory=dict)  # parameter axes of [sweep]
-    _campaign: Any = PrivateAttr(None)  # the [campaign], a CampaignSpec
-    _sensitivity: Any = PrivateAttr(None)  # the [sensitivity], a SensitivitySpec
     # Each level of an aircraft.preset axis or compare key -> the parameter
     # values of the config with that preset (axes.parameter_values)
     _preset_levels: dict = PrivateAttr(default_factory=dict)
@@ -272,20 +276,10 @@ class Config(_Table):
         return dict(self._parameters)
 
     @property
-    def campaign(self):
-        """The [campaign] (a :class:`CampaignSpec`), or None for a grid."""
-        return self._campaign
-
-    @property
-    def sensitivity(self):
-        """The [sensitivity] (a :class:`SensitivitySpec`), or None."""
-        return self._sensitivity
-
-    @property
     def sampled(self):
         """What its rows sample, a campaign or an analysis: its spec (both have
         ``landings``, ``names``, ``inputs`` and ``compare``), or None for a grid."""
-        return self._campaign if self._campaign is not None else self._sensitivity
+        return self.campaign if self.campaign is not None else self.sensitivity
 
     @property
     def preset_levels(self):
@@ -327,14 +321,19 @@ class Config(_Table):
         campaign or analysis left out. A campaign's or an analysis's worst
         corner is the worst corner of the grid of the values its inputs reach."""
         landing = {name: values for name, values in axes.items() if name in AXES}
-        grid = self.model_copy(update={"sweep": Sweep.model_construct(**landing)})
+        grid = self.model_copy(
+            update={
+                "sweep": Sweep.model_construct(**landing),
+                "campaign": None,
+                "sensitivity": None,
+            }
+        )
         grid._parameters = {name: values for name, values in axes.items() if name not in AXES}
-        grid._campaign = grid._sensitivity = None
         return grid
 
     def resolved(self):
         """Every parameter with its defaults filled in, as plain data."""
-        data = self.model_dump(mode="json")
+        data = self.model_dump(mode="json", exclude=set(SAMPLED))  # as_data's, below
         # Keys added since outputs were first written drop out while unset, so
         # that a config that sets none of them keeps its hash (and --resume).
         if data["aircraft"]["preset"] is None:
@@ -351,7 +350,7 @@ class Config(_Table):
         used = self.presets_used()
         if used:  # a preset's data or its methods changed: another config
             data["presets"] = used
-        for kind, spec in (("campaign", self._campaign), ("sensitivity", self._sensitivity)):
+        for kind, spec in (("campaign", self.campaign), ("sensitivity", self.sensitivity)):
             if spec is not None:
                 data.pop("sweep")
                 data[kind] = spec.as_data()
@@ -363,3 +362,11 @@ class Config(_Table):
         data.pop("output")
         text = json.dumps(data, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
+
+
+#: Config's fields that are no table of TOML's own keys: the sampled runs,
+#: validated from their tables apart.
+SAMPLED = ("campaign", "sensitivity")
+
+#: The tables pydantic validates from TOML, as messages list them.
+TABLES = tuple(name for name in Config.model_fields if name not in SAMPLED)
