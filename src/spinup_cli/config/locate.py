@@ -2,33 +2,36 @@
 
 from __future__ import annotations
 
-import difflib
 import re
 
+from ..text import did_you_mean
 from .cross import CHECKED_TOGETHER
 from .errors import DOCS, ConfigError, find_line, set_of
-from .tables import Config
+from .tables import TABLES, Config
 
 
 def _unknown_key(table, key):
     """What to say of an unknown key: the nearest valid one, and where they are listed."""
     if key is None:
-        where, name, valid = "a table", table, list(Config.model_fields)
+        where, name, valid = "a table", table, list(TABLES)
     else:
         model = Config.model_fields[table].annotation
         model = next(
             (t for t in getattr(model, "__args__", (model,)) if isinstance(t, type)), model
         )
         where, name, valid = f"[{table}]", key, list(model.model_fields)
-    near = difflib.get_close_matches(name, valid, n=1, cutoff=0.6)
-    hint = f"did you mean {near[0]!r}? " if near else ""
+    hint = did_you_mean(name, valid)
+    hint = f"{hint} " if hint else ""
     return (
         f"unknown key in {where if key else 'the top level'}; {hint}"
         f"valid: {', '.join(valid)} (see {DOCS})"
     )
 
 
-def describe_error(error, text, source, overrides=None):
+def describe_error(error, ctx):
+    """pydantic's ``error`` as the ConfigError of the config ``ctx`` (a
+    :class:`~.errors.ConfigText`): at its key's line, or its ``--set``."""
+    overrides = ctx.given
     loc = [str(part) for part in error["loc"]]
     table, key = (loc[0], loc[1] if len(loc) > 1 else None) if loc else (None, None)
     message = error["msg"].removeprefix("Value error, ")
@@ -59,7 +62,7 @@ def describe_error(error, text, source, overrides=None):
         setting = next(((n, o) for n, o in overrides.items() if n in keys), None)
     if setting is not None:
         return ConfigError(f"--set {setting[1]}", None if setting[0] == name else name, message)
-    line = find_line(text, table, key) if table else None
+    line = find_line(ctx.text, table, key) if table else None
     if line is None and table and key:
-        line = find_line(text, table, None)
-    return ConfigError(source, name, message, line)
+        line = find_line(ctx.text, table, None)
+    return ConfigError(ctx.source, name, message, line)
