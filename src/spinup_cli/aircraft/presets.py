@@ -11,7 +11,6 @@ preset is loaded (docs/aircraft.md). Only the standard library and
 
 from __future__ import annotations
 
-import difflib
 import functools
 import hashlib
 import json
@@ -21,8 +20,10 @@ import tomllib
 from dataclasses import asdict, dataclass
 from importlib import resources
 
+from ..errors import BadUsage
 from ..physics.gear import static_tire_load
 from ..physics.wheel import wheel_inertia
+from ..text import closest
 from . import methods
 
 #: Each unit a preset file may print, in SI: (factor, SI unit).
@@ -42,7 +43,7 @@ UNITS = {
 _COMMON = "common"
 
 
-class UnknownPreset(ValueError):
+class UnknownPreset(BadUsage, ValueError):
     """A name that is no preset; its message names the nearest ones."""
 
 
@@ -120,7 +121,7 @@ def find(name):
     canonical = name.strip().upper()
     if canonical in names():
         return canonical
-    near = difflib.get_close_matches(canonical, names(), n=3, cutoff=0.3)
+    near = closest(canonical, names(), cutoff=0.3, n=3)
     hint = f"; the nearest: {', '.join(near)}" if near else ""
     raise UnknownPreset(
         f"unknown aircraft preset {name!r}{hint} (`spinup aircraft list` lists all "

@@ -4,8 +4,10 @@ from decimal import Decimal, InvalidOperation
 
 import numpy as np
 
+from ..errors import BadUsage
 
-class SelectionError(ValueError):
+
+class SelectionError(BadUsage, ValueError):
     """A condition that selects nothing: which, and the values it could take."""
 
 

@@ -3,8 +3,12 @@
 Exit status (:mod:`.status_codes`): 0 done; 1 the sweep ran but some points
 failed (marked in the output); 2 bad usage or a bad config, nothing run and
 nothing written; 3 a sweep stopped early (a worker died, the Dask scheduler
-went away, the disk is full), completed chunks kept for --resume; 130
-interrupted (Ctrl-C or SIGTERM), completed chunks kept for --resume.
+went away, the disk is full), completed chunks kept for --resume; 4 ``spinup
+compile`` could not build a kernel, those built before it kept; 130
+interrupted (Ctrl-C or SIGTERM), completed chunks kept for --resume. Every
+error a command raises on purpose is a :class:`~spinup_cli.errors.SpinupError`
+whose kind carries its status; :meth:`LazyCommands.invoke` alone turns one
+into its line on stderr and that status.
 
 A command's module is imported only when that command runs or ``--help``
 lists it, and each imports the heavy modules (numba, pandas, pyarrow) inside
@@ -23,8 +27,9 @@ import warnings
 import click
 
 from .. import __version__
+from ..errors import SpinupError
 from .common import say, terminate_as_interrupt
-from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED
+from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED, error_line
 
 #: Each command and the module (of this package) and function that define it.
 COMMANDS = {
@@ -54,6 +59,9 @@ class LazyCommands(click.Group):
         except KeyboardInterrupt:
             say("interrupted")
             ctx.exit(EXIT_INTERRUPTED)
+        except SpinupError as error:
+            click.echo(error_line(error), err=True)
+            ctx.exit(error.exit_code)
 
     def get_command(self, ctx, name):
         if name not in COMMANDS:

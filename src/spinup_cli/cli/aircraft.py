@@ -4,7 +4,7 @@ import json
 
 import click
 
-from .common import BadInput
+from ..text import number
 
 
 @click.group()
@@ -34,18 +34,11 @@ def list_presets():
         )
 
 
-def _value(entry):
-    value = entry.value
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return str(value)
-
-
 def _lines(title, entries):
     yield f"{title}:"
     for key, entry in entries.items():
         mark = "assumption: " if entry.assumption else ""  # a derived one says so itself
-        yield f"  {key} = {_value(entry)} [{entry.unit}]  {mark}{entry.source}"
+        yield f"  {key} = {number(entry.value)} [{entry.unit}]  {mark}{entry.source}"
 
 
 @aircraft.command("show")
@@ -60,10 +53,7 @@ def show_preset(name, as_json):
     """
     from ..aircraft import presets
 
-    try:
-        preset = presets.load(name)
-    except presets.UnknownPreset as exc:
-        raise BadInput(str(exc)) from None
+    preset = presets.load(name)
     if as_json:
         click.echo(json.dumps(preset.as_data(), indent=2))
         return

@@ -8,26 +8,20 @@ from pathlib import Path
 
 import click
 
-from .status_codes import EXIT_INCOMPLETE, EXIT_INTERRUPTED, EXIT_USAGE
+from ..errors import BadUsage, Incomplete
+from .status_codes import EXIT_INTERRUPTED
 
 
-class BadInput(click.ClickException):
-    """A bad config or argument: exit status 2, nothing run or written."""
-
-    exit_code = EXIT_USAGE
-
-    def format_message(self):
-        return self.message
+class BadInput(BadUsage):
+    """A bad argument of a command: exit status 2, nothing run or written."""
 
 
 def load_config_or_exit(path, overrides=()):
-    from ..config.errors import ConfigError
+    """The config at ``path`` with ``overrides``; a ConfigError (exit 2) if
+    it cannot be used, and a line naming the keys that override its preset."""
     from ..config.load import load_config
 
-    try:
-        config = load_config(path, overrides)
-    except ConfigError as exc:
-        raise BadInput(str(exc)) from None
+    config = load_config(path, overrides)
     if config.preset_overridden:  # the rule, but a surprise on a config that writes every key
         say(f"{_overriders(path, config)}: those override the preset {config.aircraft.preset}")
     return config
@@ -102,7 +96,8 @@ def writable_target(path, option, suffixes=None):
 def written(path, option):
     """Around the write of file ``path`` (given by ``option``), made with
     :func:`spinup_cli.output.files.new_file`: a write error is one line and
-    exit 3, an interrupt exit 130; either leaves nothing of the file."""
+    exit 3 (:class:`~spinup_cli.errors.Incomplete`), an interrupt exit 130;
+    either leaves nothing of the file."""
     from ..output.files import is_disk_full, write_error
 
     try:
@@ -110,8 +105,9 @@ def written(path, option):
             yield
     except OSError as exc:
         then = "free some space or choose another" if is_disk_full(exc) else "choose another"
-        say(f"{option} {path}: {write_error(exc)}; nothing was written: {then} {option}")
-        sys.exit(EXIT_INCOMPLETE)
+        raise Incomplete(
+            f"{option} {path}: {write_error(exc)}; nothing was written: {then} {option}"
+        ) from None
     except KeyboardInterrupt:
         say(f"interrupted; {path} was not written")
         sys.exit(EXIT_INTERRUPTED)
@@ -181,13 +177,3 @@ def read_sweep_file(path):
             "history is shown by any Parquet or CSV reader)"
         )
     return (frame, *layout(metadata, frame.columns))
-
-
-def select_where(frame, axes, conditions):
-    """:func:`~spinup_cli.analysis.select.select_rows`, a bad condition a usage error."""
-    from ..analysis.select import SelectionError, select_rows
-
-    try:
-        return select_rows(frame, axes, conditions)
-    except SelectionError as exc:
-        raise BadInput(str(exc)) from None

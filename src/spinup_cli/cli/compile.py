@@ -6,7 +6,7 @@ import sys
 import click
 
 from .common import interruptible, say
-from .status_codes import EXIT_FAILED_POINTS, EXIT_INTERRUPTED
+from .status_codes import EXIT_INTERRUPTED
 
 
 @click.command(name="compile")
@@ -24,15 +24,15 @@ def compile_kernels(processes):
     axes, campaign or analysis inputs), and the one-landing kernel of `spinup
     run`. They go into the kernel cache (SPINUP_CACHE_DIR), where every later
     command loads them without compiling. `make run` and `make test` run this
-    at set-up. Kernels already built are not built again. Exit status 1 if a
+    at set-up. Kernels already built are not built again. Exit status 4 if a
     kernel cannot be built (the message says which and why).
 
     Example: spinup compile --processes 1
     """
     from ..core.sources import cache_root
-    from ..output.schema import counted
-    from ..solve.build import BuildFailed, baseline_model, build
+    from ..solve.build import baseline_model, build
     from ..solve.kernels import ALL, missing
+    from ..text import counted
 
     todo = missing(ALL, baseline_model())
     if not todo:
@@ -51,9 +51,6 @@ def compile_kernels(processes):
     except KeyboardInterrupt:
         say("interrupted; kernels built so far are kept")
         sys.exit(EXIT_INTERRUPTED)
-    except BuildFailed as exc:
-        say(f"could not build a kernel: {exc}")
-        sys.exit(EXIT_FAILED_POINTS)
     processes = min(len(report.built), processes or os.cpu_count() or 1)
     click.echo(
         f"built {counted(len(report.built), 'kernel')} in {report.wall_time:.1f} s, "

@@ -10,7 +10,6 @@ from .common import (
     BadInput,
     given_on_command_line,
     read_sweep_file,
-    select_where,
     writable_target,
     written,
 )
@@ -101,12 +100,14 @@ def _figure(plots, data_path, value, conditions):
         if conditions:
             raise BadInput("--where is for grid sweeps; a campaign is plotted per compare level")
         return plots.campaign_figure(frame, value, compare, units)
+    from ..analysis.select import select_rows
+
     plottable = plots.value_columns(frame, axes)
     if value not in plottable:
         why = "not a number column" if value in frame.columns else "not a result column"
         why = "an axis, not a result column" if value in axes else why
         raise BadInput(f"--value {value}: {why}; plottable: {', '.join(plottable)}")
-    frame, fixed = select_where(frame, axes, conditions)
+    frame, fixed = select_rows(frame, axes, conditions)
     varying = [a for a in axes if a not in fixed and frame[a].nunique() > 1]
     fixed.update({a: frame[a].iloc[0] for a in axes if a not in fixed and a not in varying})
     if not varying:

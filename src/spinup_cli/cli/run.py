@@ -7,6 +7,7 @@ from pathlib import Path
 
 import click
 
+from ..errors import Incomplete
 from .common import (
     CONFIG,
     SET,
@@ -18,17 +19,7 @@ from .common import (
     writable_target,
     written,
 )
-from .status_codes import EXIT_FAILED_POINTS, EXIT_INCOMPLETE, EXIT_INTERRUPTED
-
-
-def _format_value(name, value):
-    from ..columns import COLUMN_UNITS
-
-    unit = COLUMN_UNITS.get(name, "")
-    unit = "" if unit == "-" else f" {unit}"
-    if isinstance(value, float):
-        return f"{value:.6g}{unit}" if math.isfinite(value) else f"{value}{unit}"
-    return f"{value}{unit}"
+from .status_codes import EXIT_FAILED_POINTS, EXIT_INTERRUPTED
 
 
 @click.command()
@@ -86,8 +77,9 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
         say("interrupted; nothing was written")
         sys.exit(EXIT_INTERRUPTED)
     except MemoryError:
-        say(f"the landing's history did not fit in memory; {_smaller_history(config)}")
-        sys.exit(EXIT_INCOMPLETE)
+        raise Incomplete(
+            f"the landing's history did not fit in memory; {_smaller_history(config)}"
+        ) from None
     # The summary first: a history that cannot be written does not lose it.
     if as_json:
         clean = {
@@ -96,12 +88,15 @@ def run(config_path, overrides, slip, speed, sink, as_json, output):
         }
         click.echo(json.dumps(clean))
     else:
+        from ..columns import COLUMN_UNITS
+        from ..text import with_unit
+
         width = max(map(len, result.summary))
         for name, value in result.summary.items():
-            click.echo(f"{name:<{width}}  {_format_value(name, value)}")
+            click.echo(f"{name:<{width}}  {with_unit(value, COLUMN_UNITS.get(name, '-'))}")
     if output is not None:
-        from ..output.schema import counted
         from ..output.writer import write_history
+        from ..text import counted
 
         with written(output, "--output"):
             write_history(result.history, output)

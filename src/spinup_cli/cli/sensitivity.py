@@ -43,14 +43,11 @@ def sensitivity(
             'inputs (docs/configuration.md, "Sensitivity analysis")'
         )
     from ..analysis.indices import indices_metadata
-    from ..design.sensitivity import MissingSALib, require_salib
+    from ..design.sensitivity import require_salib
     from ..design.sensitivity import sample_warnings as design_warnings
     from ..report import indices_markdown
 
-    try:
-        require_salib()
-    except MissingSALib as exc:
-        raise BadInput(str(exc)) from None
+    require_salib()
     for warning in design_warnings(config.sensitivity):
         say(f"warning: {warning}")
     annotate = indices_metadata(config.sensitivity)

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import click
 
-from .common import WHERE, BadInput, read_sweep_file, select_where
+from .common import WHERE, BadInput, read_sweep_file
 
 MAX_SLICES = 20  # slices show prints before it asks for --where
 
@@ -33,6 +33,7 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
 
     Example: spinup show results/table3.parquet --values spinup_time --format .4f
     """
+    from ..analysis.select import select_rows
     from ..output.schema import label
 
     frame, units, axes, _ = read_sweep_file(parquet_path)
@@ -56,7 +57,7 @@ def show(parquet_path, values, rows, columns_axis, conditions, fmt):
         format(1.5, fmt)
     except ValueError:
         raise BadInput(f"--format {fmt}: not a number format (Python's, e.g. .0f or .3g)") from None
-    frame, fixed = select_where(frame, axes, conditions)
+    frame, fixed = select_rows(frame, axes, conditions)
     if columns_axis is None:
         others = [a for a in axes if a != rows and a not in fixed]
         varying = [a for a in others if frame[a].nunique() > 1]

@@ -1,12 +1,38 @@
-"""The exit status of every command (the module docstring of :mod:`spinup_cli.cli`)."""
+"""The exit status of every command (the module docstring of :mod:`spinup_cli.cli`).
 
-EXIT_FAILED_POINTS = 1
+Each error's kind carries its status (:mod:`spinup_cli.errors`), so that the
+command line turns any of them into its line and status in one place
+(:meth:`spinup_cli.cli.LazyCommands.invoke`).
+"""
+
+from ..errors import (
+    EXIT_BUILD_FAILED,
+    EXIT_DONE,
+    EXIT_FAILED_POINTS,
+    EXIT_INCOMPLETE,
+    EXIT_INTERRUPTED,
+    EXIT_USAGE,
+    BadUsage,
+    BuildError,
+)
+
+__all__ = [
+    "error_line",
+    "EXIT_BUILD_FAILED",
+    "EXIT_DONE",
+    "EXIT_FAILED_POINTS",
+    "EXIT_INCOMPLETE",
+    "EXIT_INTERRUPTED",
+    "EXIT_USAGE",
+]
 
 
-EXIT_USAGE = 2
-
-
-EXIT_INCOMPLETE = 3
-
-
-EXIT_INTERRUPTED = 130
+def error_line(error):
+    """The one line on stderr that :class:`~spinup_cli.errors.SpinupError`
+    ``error`` is said as: bad usage as click says its own usage errors, any
+    other kind as spinup's other messages begin."""
+    if isinstance(error, BadUsage):
+        return f"Error: {error}"
+    if isinstance(error, BuildError):
+        return f"spinup: could not build a kernel: {error}"
+    return f"spinup: {error}"

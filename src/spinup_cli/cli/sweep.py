@@ -15,7 +15,7 @@ from .common import (
     load_config_or_exit,
     say,
 )
-from .status_codes import EXIT_FAILED_POINTS, EXIT_INCOMPLETE, EXIT_INTERRUPTED
+from .status_codes import EXIT_FAILED_POINTS, EXIT_INTERRUPTED
 
 
 def backend_of(workers, scheduler, scheduler_file):
@@ -112,7 +112,8 @@ def sweep(config_path, output, workers, scheduler, scheduler_file, resume, force
 
 
 def run_sweep(config, config_path, output, backend, resume, force, quiet, annotate=None):
-    """Run a config's rows into its output file; exit 2, 3 or 130 as the sweep ends.
+    """Run a config's rows into its output file; exit 130 if interrupted, and
+    a refused or stopped sweep raises its SweepError (2) or SweepIncomplete (3).
 
     Returns the :class:`~spinup_cli.orchestration.SweepReport`.
     """
@@ -127,7 +128,7 @@ def run_sweep(config, config_path, output, backend, resume, force, quiet, annota
     problem = output_problem(output)
     if problem:
         raise BadInput(f"{option} {output}: {problem}")
-    from ..orchestration import SweepError, SweepIncomplete, SweepInterrupted, sweep_to_file
+    from ..orchestration import SweepInterrupted, sweep_to_file
 
     progress = meter(design_of(config).size, quiet=quiet)
     try:
@@ -143,11 +144,6 @@ def run_sweep(config, config_path, output, backend, resume, force, quiet, annota
                 annotate=annotate,
                 quiet=quiet,
             )
-    except SweepError as exc:
-        raise BadInput(str(exc)) from None
-    except SweepIncomplete as exc:
-        say(str(exc))
-        sys.exit(EXIT_INCOMPLETE)
     except SweepInterrupted as exc:
         say(f"interrupted; {exc.kept}")
         sys.exit(EXIT_INTERRUPTED)
@@ -158,7 +154,7 @@ def run_sweep(config, config_path, output, backend, resume, force, quiet, annota
 
 def print_report(report, quiet):
     """The sweep's last line; failures are said even with --quiet."""
-    from ..output.schema import counted
+    from ..text import counted
 
     points = counted(report.points, "point")
     bottomed = f", {report.bottomed} with the tire bottomed on its rim" if report.bottomed else ""

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import re
 
+from ..errors import BadUsage
 
-class ConfigError(ValueError):
+
+class ConfigError(BadUsage, ValueError):
     """A config that cannot be used: where, which key, what is wrong."""
 
     def __init__(self, source, key, message, line=None):

@@ -19,12 +19,13 @@ from ..axes import AXES, axis_array
 from ..config.campaign import CampaignSpec
 from ..config.distributions import Distribution
 from ..config.sensitivity_methods import METHODS
+from ..errors import BadUsage
 from .campaign import Campaign
 
 INSTALL = "pip install 'spinup-cli[sensitivity]'"
 
 
-class MissingSALib(ImportError):
+class MissingSALib(BadUsage, ImportError):
     """SALib is not installed; the message says how to install it."""
 
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 from ..cancel import POLL, AbortFlag, deferred_signals, iterate_interruptibly
 from ..core.types import DEFAULT_WIDTH
+from ..errors import BadUsage, Incomplete
 from ..solve.kernels import load as load_kernel
 from ..solve.kernels import missing, needed
 from ..solve.points import solve_points
@@ -158,11 +159,11 @@ def solve_chunk(problem, grid, plan, chunk, abort=None):
     return solve_points(problem, grid.points(*plan.bounds(chunk)), abort=abort)
 
 
-class BackendUnavailable(Exception):
+class BackendUnavailable(BadUsage):
     """A backend that cannot take this sweep (unreachable, mismatched); nothing ran."""
 
 
-class ChunksLost(Exception):
+class ChunksLost(Incomplete):
     """A backend that stopped part-way; the chunks it already yielded are good."""
 
 

@@ -20,6 +20,7 @@ from concurrent.futures import CancelledError
 from importlib.metadata import version
 
 from .. import __version__
+from ..errors import Incomplete
 from .chunks import BackendUnavailable, ChunksLost, solve_chunk
 
 INSTALL_HINT = "pip install 'spinup-cli[dask]'"
@@ -31,7 +32,7 @@ IN_FLIGHT = 1024  # chunks submitted ahead: more than any cluster's workers take
 _QUIETED = "distributed"
 
 
-class WorkerMismatch(Exception):
+class WorkerMismatch(Incomplete):
     """A worker whose installation differs from the client's."""
 
 

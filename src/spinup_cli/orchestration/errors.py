@@ -1,11 +1,13 @@
 """What a sweep raises: refused before it runs, stopped early, or interrupted."""
 
+from ..errors import BadUsage, Incomplete
 
-class SweepError(Exception):
+
+class SweepError(BadUsage):
     """A sweep that cannot start as asked; nothing was run or written."""
 
 
-class SweepIncomplete(Exception):
+class SweepIncomplete(Incomplete):
     """A sweep stopped part-way; its completed chunks are kept for --resume."""
 
 

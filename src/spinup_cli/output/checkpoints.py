@@ -16,11 +16,12 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from ..errors import Incomplete
 from .files import atomic_path
 from .schema import META_PREFIX
 
 
-class DamagedCheckpoint(Exception):
+class DamagedCheckpoint(Incomplete):
     """A checkpoint whose bytes are not those written."""
 
 

@@ -6,13 +6,15 @@ import os
 from contextlib import contextmanager
 from pathlib import Path
 
+from ..errors import BadUsage
+
 SIDE_SUFFIXES = (".partial", ".lock")  # names made beside an output
 
 
 DISK_FULL = {errno.ENOSPC, errno.EDQUOT}
 
 
-class OutputInUse(Exception):
+class OutputInUse(BadUsage):
     """Another sweep holds the output's lock."""
 
 

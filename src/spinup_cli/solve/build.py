@@ -13,6 +13,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from multiprocessing import get_context
 
+from ..errors import BuildError
 from .kernels import ALL, load, missing
 
 
@@ -42,7 +43,7 @@ def _build_one(kernel):
     return seconds, peak if sys.platform == "darwin" else peak * 1024  # Linux: KiB
 
 
-class BuildFailed(RuntimeError):
+class BuildFailed(BuildError, RuntimeError):
     """A kernel could not be built: the message names it and the reason."""
 
 
