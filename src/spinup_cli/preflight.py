@@ -11,13 +11,7 @@ import os
 import threading
 import time
 
-
-def format_duration(seconds):
-    for unit, size in (("years", 365.25 * 86400), ("days", 86400), ("h", 3600), ("min", 60)):
-        if seconds >= 2 * size:
-            return f"{seconds / size:.3g} {unit}"
-    return f"{seconds:.2g} s"
-
+from .text import duration
 
 SAMPLE_LANDINGS = 64  # landings check times to estimate a sweep's run time
 
@@ -48,12 +42,12 @@ def estimate_time(config, grid):
     if budgeted_landings(problem, points) is None:
         least = grid.size * ESTIMATE_BUDGET / len(index) / workers
         return (
-            f"at least {format_duration(least)} {on} ({len(index)} of its landings took more "
+            f"at least {duration(least)} {on} ({len(index)} of its landings took more "
             f"than {ESTIMATE_BUDGET:g} s; not timed further)"
         )
     each = (time.perf_counter() - begun) / len(index)
     return (
-        f"about {format_duration(grid.size * each / workers)} {on} ({each * 1e3:.3g} ms a landing, "
+        f"about {duration(grid.size * each / workers)} {on} ({each * 1e3:.3g} ms a landing, "
         f"{len(index)} of its landings timed now)"
     )
 

@@ -10,7 +10,7 @@ import math
 
 from .analysis.summary import MISSING_REASONS
 from .config.sensitivity_methods import METHODS
-from .output.schema import counted
+from .text import counted
 
 
 def _point(values):

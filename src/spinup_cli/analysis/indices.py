@@ -14,7 +14,7 @@ import numpy as np
 
 from ..config.sensitivity_methods import METHODS
 from ..design.sensitivity import require_salib, salib_problem
-from ..output.schema import counted
+from ..text import counted
 
 CONFIDENCE = 0.95
 

@@ -53,8 +53,9 @@ def check(config_path, overrides, points):
     from ..columns import output_columns
     from ..config.sampled import in_bytes
     from ..design import design_of
-    from ..output.schema import counted, row_bytes
+    from ..output.schema import row_bytes
     from ..solve.model import DERIVED_UNITS, derived_values, validity_warnings
+    from ..text import counted
 
     config = load_config_or_exit(config_path, overrides)
     click.echo(f"{config_path}: valid" + "".join(f" --set {o}" for o in overrides))
@@ -149,7 +150,7 @@ def _echo_points(grid, points):
 def _echo_sensitivity(design):
     from ..columns import column_unit
     from ..config.sensitivity_methods import METHODS
-    from ..output.schema import counted
+    from ..text import counted
 
     spec = design.spec
     levels = len(design.levels)
@@ -173,7 +174,7 @@ def _echo_sensitivity(design):
 def _echo_campaign(campaign):
     from ..columns import column_unit
     from ..config.distributions import describe
-    from ..output.schema import counted
+    from ..text import counted
 
     spec = campaign.spec
     levels = len(campaign.levels)
@@ -201,7 +202,7 @@ def _echo_grid(grid):
 
     from ..axes import STRING_AXES, axis_at
     from ..columns import column_unit
-    from ..output.schema import counted
+    from ..text import counted
 
     shape = " x ".join(f"{n} {name}" for n, name in zip(grid.shape, grid.names, strict=True))
     click.echo(f"[grid] {counted(grid.size, 'point')} ({shape})")

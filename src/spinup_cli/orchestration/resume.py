@@ -13,7 +13,7 @@ import os
 from .. import __version__
 from ..output.checkpoints import Checkpoints
 from ..output.reader import read_metadata
-from ..output.schema import counted
+from ..text import counted
 from .errors import SweepError
 
 RESUME = "rerun with --resume"

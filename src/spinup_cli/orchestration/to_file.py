@@ -42,9 +42,10 @@ from ..output.files import (
     write_error,
 )
 from ..output.lock import SweepLock
-from ..output.schema import count_bottomed, count_failures, counted, schema, to_table
+from ..output.schema import count_bottomed, count_failures, schema, to_table
 from ..output.writer import GridOrderWriter
 from ..solve.points import Problem
+from ..text import counted
 from .errors import SweepError, SweepIncomplete, SweepInterrupted
 from .metadata import file_metadata
 from .resume import RESUME, kept, manifest, prepare, settle_checkpoints

@@ -62,11 +62,6 @@ def row_bytes(columns):
     return sum(per_type.get(_column_type(n), 8) for n in columns)
 
 
-def counted(count, noun, plural=None):
-    """``count`` with ``noun``, plural unless the count is 1: "1 point", "0 points"."""
-    return f"{count} {noun if count == 1 else plural or noun + 's'}"
-
-
 def label(name, units, value=None):
     """``name [unit]``, or with a value ``name = value unit``, from a file's units.
 
