@@ -141,7 +141,8 @@ def test_a_refused_write_is_incomplete(tmp_path, monkeypatch):
 
 
 def test_a_sweep_whose_workers_are_lost_is_incomplete(write_config, tmp_path, monkeypatch):
-    from spinup_cli.execution.chunks import ChunksLost, LocalProcesses
+    from spinup_cli.execution.chunks import ChunksLost
+    from spinup_cli.execution.local import LocalProcesses
 
     def lost(self, problem, grid, plan, chunks):
         raise ChunksLost("a worker process died")

@@ -45,7 +45,7 @@ def sensitivity(
     from ..analysis.indices import indices_metadata
     from ..design.sensitivity import require_salib
     from ..design.sensitivity import sample_warnings as design_warnings
-    from ..report import indices_markdown
+    from ..markdown import indices_markdown
 
     require_salib()
     for warning in design_warnings(config.sensitivity):
