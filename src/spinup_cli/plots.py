@@ -21,9 +21,9 @@ from matplotlib.font_manager import FontProperties
 from matplotlib.ticker import MaxNLocator, ScalarFormatter
 
 from .config.sensitivity_methods import METHODS
+from .markdown import design_words
 from .output.files import new_file
 from .output.schema import label
-from .markdown import design_words
 
 MAX_FACETS = 12  # panels over a third axis before --where is asked for
 #: Panels a row holds: more would shrink each below legibility, or widen the

@@ -16,8 +16,8 @@ import pytest
 import spinup_cli
 from spinup_cli.analysis.summary import summarize
 from spinup_cli.config.errors import ConfigError
-from spinup_cli.output.schema import strict_json
 from spinup_cli.markdown import summary_markdown as as_markdown
+from spinup_cli.output.schema import strict_json
 
 from processes import invoke
 

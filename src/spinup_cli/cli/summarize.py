@@ -27,8 +27,8 @@ def summarize(parquet_path, as_json):
     Example: spinup summarize results/campaign.parquet > results/CAMPAIGN.md
     """
     from ..analysis.summary import summarize as statistics
-    from ..output.schema import strict_json
     from ..markdown import summary_markdown
+    from ..output.schema import strict_json
 
     frame, *_ = read_sweep_file(parquet_path)  # a sweep file, or exit 2 saying what it is not
     summary = statistics(frame)
