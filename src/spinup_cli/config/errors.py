@@ -5,8 +5,10 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from ..errors import BadUsage
 
-class ConfigError(ValueError):
+
+class ConfigError(BadUsage, ValueError):
     """A config that cannot be used: where, which key, what is wrong."""
 
     def __init__(self, source, key, message, line=None):
