@@ -180,7 +180,7 @@ def config_at_point(config, point):
     """The config with each name of ``point`` (a landing axis or a dotted
     parameter) set to its value, unvalidated: the values are a campaign's or an
     analysis's, each validated where it was read."""
-    tables = {}
+    tables: dict[str, dict] = {}
     for name, value in point.items():
         table, _, key = name.rpartition(".")
         tables.setdefault(table or "landing", {})[key] = value

@@ -83,7 +83,7 @@ class Preset:
         and the rim (docs/model.md eqs. 16-20), so that a config that
         replaces either also changes it.
         """
-        tables = {}
+        tables: dict[str, dict] = {}
         for name, entry in self.parameters.items():
             if name == "wheel.inertia":
                 continue
@@ -185,7 +185,7 @@ def _rated_deflection(v, radius, rim):
     sources (docs/aircraft.md)."""
     if "static_loaded_radius" in v:
         deflection = radius - v["static_loaded_radius"]
-        deflection_how = (
+        deflection_how: tuple[str, ...] = (
             "free radius less the data book's static loaded radius",
             "outside_diameter",
             "static_loaded_radius",

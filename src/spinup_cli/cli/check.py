@@ -51,7 +51,7 @@ def check(config_path, overrides, points):
     Example: spinup check configs/table3.toml --set aircraft.mass=250000.0
     """
     from ..columns import output_columns
-    from ..design import design_of
+    from ..design import SensitivityDesign, design_of
     from ..output.schema import row_bytes
     from ..solve.model import DERIVED_UNITS, derived_values
     from ..solve.validity import validity_warnings
@@ -69,6 +69,7 @@ def check(config_path, overrides, points):
         # SALib makes its rows when it runs; check imports none of it and
         # times a stand-in of as many rows over the same ranges.
         _echo_sensitivity(grid)
+        assert isinstance(grid, SensitivityDesign)  # design_of's for an analysis
         timed = grid.stand_in()
     else:
         _echo_campaign(grid) if config.campaign is not None else _echo_grid(grid)

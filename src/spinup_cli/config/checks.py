@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from typing import Any
 
 from pydantic import (
     ValidationError,
@@ -59,7 +60,7 @@ def not_sweepable(name):
 def parameter_check(name, data, ctx):
     """check(value) for axis ``name``: the value as its own table validates it."""
     table, _, key = name.partition(".")
-    model = Config.model_fields[table].annotation
+    model: Any = Config.model_fields[table].annotation
     base = dict(data.get(table) or {})
 
     def check(value):
@@ -114,7 +115,7 @@ def check_corners(data, ends, blame):
     crossed = [name for name in ends if name in CROSS_CHECKED]
 
     def error_at(corner):
-        changed = {}
+        changed: dict[str, dict] = {}
         for name, (value, _) in zip(crossed, corner, strict=True):
             table, _, key = name.partition(".")
             changed.setdefault(table, dict(data.get(table) or {}))[key] = value

@@ -172,7 +172,7 @@ def failed_check(model, scope):
     """The message of the first check of ``scope`` that ``model`` fails,
     its key first (``tire.radius: ...``), as pydantic reports it; else None."""
     for check in CROSS_CHECKS:
-        if check.scope == scope:
+        if check.scope == scope and check.test is not None:
             message = check.test(model)
             if message is not None:
                 return f"{check.reported_as}: {message}"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from typing import Any
 
 from ..text import did_you_mean
 from .cross import CHECKED_TOGETHER
@@ -15,7 +16,7 @@ def _unknown_key(table, key):
     if key is None:
         where, name, valid = "a table", table, list(TABLES)
     else:
-        model = Config.model_fields[table].annotation
+        model: Any = Config.model_fields[table].annotation
         model = next(
             (t for t in getattr(model, "__args__", (model,)) if isinstance(t, type)), model
         )

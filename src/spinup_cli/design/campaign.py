@@ -19,6 +19,7 @@ one design of all the landings, made once per process.
 import functools
 import warnings
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -71,7 +72,7 @@ def uniforms(sampler, seed, dimensions, landings, index):
 class Campaign:
     """The rows of a campaign; the same interface as :class:`~spinup_cli.design.grid.Grid`."""
 
-    spec: object  # config.CampaignSpec
+    spec: Any  # a config.CampaignSpec (a SensitivitySpec in design.sensitivity)
     landing: dict  # the [landing] values of the landing axes
 
     @classmethod

@@ -87,7 +87,7 @@ class SensitivityDesign(Campaign):
     def stand_in(self):
         """A campaign of as many rows, its inputs uniform over the same ranges:
         what ``spinup check`` times in place of the design, without SALib."""
-        inputs = {
+        inputs: dict[str, Distribution | float | int | str] = {
             name: Distribution("uniform", (("min", low), ("max", high)))
             for name, (low, high) in self.spec.inputs.items()
         }

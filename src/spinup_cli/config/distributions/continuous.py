@@ -9,7 +9,7 @@ imports no scipy, and a worker not the whole of scipy.stats.
 from __future__ import annotations
 
 import math
-from typing import ClassVar, Literal
+from typing import TYPE_CHECKING, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, model_validator
@@ -29,6 +29,14 @@ class Continuous(Kind):
     NATURAL: ClassVar[tuple] = (-math.inf, math.inf)
     #: Whether min and max truncate it, so that an end at 0 is an open one.
     TRUNCATED: ClassVar[bool] = False
+
+    if TYPE_CHECKING:  # what every kind of it defines, declared for the type checker
+        min: float | None
+        max: float | None
+
+        def cdf(self, x): ...
+
+        def inverse(self, p, ndtri): ...
 
     @classmethod
     def validated(cls, name, model, spec, check, base):
@@ -113,7 +121,9 @@ class Continuous(Kind):
         :meth:`quantile` does).
         """
         if ndtri is None:
-            from scipy.special import ndtri
+            from scipy.special import ndtri as scipy_ndtri
+
+            ndtri = scipy_ndtri
         return self.inverse(p, ndtri)
 
     def window(self):
