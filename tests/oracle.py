@@ -28,6 +28,7 @@ B747 = dict(
     mus=0.9,
     vs=12.5,
     mu=6000.0,  # unsprung mass of vertical_load = "tire"
+    KL=0.0,  # wing lift L/W on the aircraft (14 CFR 25.473(b)); the paper has none
 )
 
 
@@ -76,7 +77,9 @@ def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
     def rhs(t, y):
         F, re, lam, dzt, mu = contact(y)
         Fs = strut(y)
-        rates = [y[1], p["g"] - Fs / p["m"], mu * F * re / I, dzt, F * abs(lam)]
+        # m z̈ = m g (1 - L/W) - F_s: the lift holds up the aircraft, not the unsprung mass
+        weight = p["g"] * (1 - p.get("KL", 0.0))
+        rates = [y[1], weight - Fs / p["m"], mu * F * re / I, dzt, F * abs(lam)]
         if two_mass:
             rates += [y[6], p["g"] + (Fs - p["n"] * F) / p["mu"]]
         if energy:

@@ -100,6 +100,7 @@ PARAMETERS = {
     "aircraft.gear_damping": ("N s/m", "damping c of all main-gear struts together"),
     "aircraft.unsprung_mass": ("kg", "unsprung mass m_u of all main-gear legs (two-mass gear)"),
     "aircraft.gravity": ("m/s^2", "gravitational acceleration g"),
+    "aircraft.lift_ratio": ("-", "wing lift L/W on the sprung mass (eq. 1 with lift)"),
     "strut.stroke": ("m", "strut stroke S: the compression at which it bottoms"),
     "tire.radius": ("m", "unloaded tire radius R"),
     "tire.mass": ("kg", "tire mass"),

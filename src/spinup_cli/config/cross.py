@@ -155,14 +155,16 @@ CROSS_CHECKS = (
     # landing would put the tire on its rim (solve.validity.validity_warnings).
     CrossCheck("the tire bottomed on its rim", WARNING,
                {"sink_rate": max, "aircraft.mass": max, "aircraft.gravity": max,
-                "aircraft.main_gear_wheels": min, "aircraft.gear_damping": max,
+                "aircraft.lift_ratio": min, "aircraft.main_gear_wheels": min,
+                "aircraft.gear_damping": max,
                 "aircraft.gear_stiffness": max, "tire.vertical_stiffness": min,
                 "tire.radius": min, "rim.radius": max, "model.ramp_load": max}),
     # The strut's peak compression against strut.stroke (check's corner landings);
     # more wheels are a stiffer footing on the two-mass gear.
     CrossCheck("the strut past its stroke", WARNING,
                {"sink_rate": max, "aircraft.mass": max, "aircraft.gravity": max,
-                "aircraft.gear_stiffness": min, "aircraft.gear_damping": min,
+                "aircraft.lift_ratio": min, "aircraft.gear_stiffness": min,
+                "aircraft.gear_damping": min,
                 "tire.vertical_stiffness": max, "aircraft.main_gear_wheels": max,
                 "strut.stroke": min}),
 )  # fmt: skip

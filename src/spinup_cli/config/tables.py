@@ -57,7 +57,10 @@ class Aircraft(_Table):
     gear_damping: float = Field(default("aircraft", "gear_damping"), ge=0)
     # kg, all legs: axles, wheels, tires, brakes (vertical_load = "tire"; docs/model.md)
     unsprung_mass: float = Field(default("aircraft", "unsprung_mass"), gt=0)
-    gravity: float = Field(default("aircraft", "gravity"), gt=0)  # m/s^2
+    gravity: float = Field(default("aircraft", "gravity"), gt=0)
+    # L/W [-], the wing lift on the sprung mass (eq. 1 with lift); 14 CFR 25.473(b)
+    # lets a designer assume up to the weight.
+    lift_ratio: float = Field(default("aircraft", "lift_ratio"), ge=0, le=1)  # m/s^2
 
     @field_validator("preset")
     @classmethod
@@ -344,6 +347,8 @@ class Config(_Table):
             del data["aircraft"]["preset"]
         if data["strut"]["stroke"] is None:
             del data["strut"]
+        if data["aircraft"]["lift_ratio"] == 0.0:
+            del data["aircraft"]["lift_ratio"]
         axes = {**self._parameters, **{name: self.axis(name) for name in AXES}}
         data["sweep"] = {
             axis: values.as_data() if isinstance(values, AxisRange) else list(values)

@@ -141,8 +141,10 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     drag = mu * load  # F_x
     return (
         zdot,
-        # eq. 1; the ramp's clock runs at a constant rate
-        0.0 if p.load_mode == LOAD_RAMP else strut_acceleration(strut, p.per_mass, p.gravity),
+        # eq. 1, with the lift; the ramp's clock runs at a constant rate
+        0.0
+        if p.load_mode == LOAD_RAMP
+        else strut_acceleration(strut, p.per_mass, p.sprung_gravity),
         wheel_acceleration(drag, radius, p.per_inertia),  # eqs. 21-22
         dbristle,
         wear_rate(load, slip, p.wear_slip_mode),  # eqs. 23-26

@@ -12,11 +12,12 @@ def strut_force(compression, compression_rate, stiffness, damping):
 
 
 def strut_acceleration(strut, per_mass, gravity):
-    """``z̈`` of eq. 1, ``m z̈ + c ż + k z = m g``, with zero lift [m/s^2].
+    """``z̈`` of eq. 1 with the wing lift, ``m z̈ = m g (1 - L/W) - F_s`` [m/s^2].
 
-    strut: the strut force [N]; per_mass: 1/m [1/kg], taken once (a product
-    costs less than a division, and a lane of its own mass would otherwise
-    divide at every evaluation); gravity [m/s^2].
+    strut: the strut force F_s [N]; per_mass: 1/m [1/kg], taken once (a
+    product costs less than a division, and a lane of its own mass would
+    otherwise divide at every evaluation); gravity: the weight less the lift
+    per unit mass, ``g (1 - L/W)`` [m/s^2] (docs/model.md, "Wing lift").
     """
     return gravity - strut * per_mass
 

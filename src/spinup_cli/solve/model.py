@@ -166,6 +166,7 @@ def model_from_values(values):
         # here once: a kernel whose parameters vary by lane would otherwise
         # divide at every evaluation.
         per_mass=1.0 / numbers["mass"],
+        sprung_gravity=numbers["gravity"] * (1.0 - _number(values["aircraft.lift_ratio"])),
         per_wheels=1.0 / numbers["wheels"],
         per_inertia=1.0 / inertia,
         rolling_compliance=tire.rolling_compliance(numbers["tire_stiffness"]),
