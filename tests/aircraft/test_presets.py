@@ -34,7 +34,9 @@ MODEL_KEYS = tuple(
     name
     for name in PARAMETERS
     if name.partition(".")[0] in ("aircraft", "strut", "tire", "rim")
-    and name not in ("aircraft.preset", "tire.tread_density")
+    # lift_ratio is the landing's, not the type's: a preset's linear strut is
+    # designed without lift, and the preset leaves it at the config's 0.
+    and name not in ("aircraft.preset", "tire.tread_density", "aircraft.lift_ratio")
 )
 SI_UNITS = {si for _, si in presets.UNITS.values()} | {"N/m", "N s/m", "kg m^2"}
 
