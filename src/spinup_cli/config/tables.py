@@ -57,10 +57,10 @@ class Aircraft(_Table):
     gear_damping: float = Field(default("aircraft", "gear_damping"), ge=0)
     # kg, all legs: axles, wheels, tires, brakes (vertical_load = "tire"; docs/model.md)
     unsprung_mass: float = Field(default("aircraft", "unsprung_mass"), gt=0)
-    gravity: float = Field(default("aircraft", "gravity"), gt=0)
+    gravity: float = Field(default("aircraft", "gravity"), gt=0)  # m/s^2
     # L/W [-], the wing lift on the sprung mass (eq. 1 with lift); 14 CFR 25.473(b)
     # lets a designer assume up to the weight.
-    lift_ratio: float = Field(default("aircraft", "lift_ratio"), ge=0, le=1)  # m/s^2
+    lift_ratio: float = Field(default("aircraft", "lift_ratio"), ge=0, le=1)
 
     @field_validator("preset")
     @classmethod

@@ -70,13 +70,13 @@ class LandingModel(NamedTuple):
     friction_limit: float  # saturation of |μ| [-], inf for "none"
     static_load: float  # m g / n [N]: the load of vertical_load = "static"
     static_radius: float  # r_e under the static load [m]
+    # g (1 - L/W) [m/s^2]: the sprung mass's weight less the wing lift, per unit
+    # mass (eq. 1 with lift), taken once; g itself where there is no lift.
+    sprung_gravity: float
     # Reciprocals, taken once (solve.model.model_from_values): the right-hand
     # side multiplies by them, so that a lane of its own parameters divides
     # no more than a lane of shared ones, whose reciprocals the compiler hoists.
     per_mass: float  # 1/m [1/kg]
-    # g (1 - L/W) [m/s^2]: the sprung mass's weight less the wing lift, per unit
-    # mass (eq. 1 with lift); g itself where there is no lift.
-    sprung_gravity: float
     per_wheels: float  # 1/n [-]
     per_inertia: float  # 1/I [1/(kg m^2)]
     rolling_compliance: float  # 1/(3 k_t) [m/N] (eq. 8)

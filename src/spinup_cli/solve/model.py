@@ -162,11 +162,11 @@ def model_from_values(values):
         friction_limit=math.inf if isinstance(limit, str) else _number(limit),
         static_load=_number(load),
         static_radius=_number(radius),
+        sprung_gravity=numbers["gravity"] * (1.0 - _number(values["aircraft.lift_ratio"])),
         # The reciprocals the right-hand side multiplies by (core.rhs), taken
         # here once: a kernel whose parameters vary by lane would otherwise
         # divide at every evaluation.
         per_mass=1.0 / numbers["mass"],
-        sprung_gravity=numbers["gravity"] * (1.0 - _number(values["aircraft.lift_ratio"])),
         per_wheels=1.0 / numbers["wheels"],
         per_inertia=1.0 / inertia,
         rolling_compliance=tire.rolling_compliance(numbers["tire_stiffness"]),
