@@ -50,7 +50,8 @@ clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .ruff_cache
 
 # ---- results: each output depends on its config and the code that makes it
-SOURCES := $(shell find src -name '*.py')
+# The baseline's data file gives every config's defaults.
+SOURCES := $(shell find src -name '*.py') src/spinup_cli/aircraft/baseline.toml
 
 results/table%.parquet: configs/table%.toml $(SOURCES) $(STAMP)
 	$(BIN)/spinup sweep $< --output $@ --force --quiet

@@ -23,13 +23,21 @@ def _functions(tree):
             yield node
 
 
+def _too_long(tree):
+    """``(name, line, lines)`` of each function of ``tree`` over LONGEST_FUNCTION lines."""
+    return [
+        (node.name, node.lineno, lines)
+        for node in _functions(tree)
+        if (lines := node.end_lineno - node.lineno + 1) > LONGEST_FUNCTION
+    ]
+
+
 def test_no_function_outside_core_exceeds_80_lines():
     long = [
-        f"{path.relative_to(PACKAGE)}:{node.lineno} {node.name} ({lines} lines)"
+        f"{path.relative_to(PACKAGE)}:{line} {name} ({lines} lines)"
         for path in SOURCES
         if "core" not in path.relative_to(PACKAGE).parts
-        for node in _functions(ast.parse(path.read_text()))
-        if (lines := node.end_lineno - node.lineno + 1) > LONGEST_FUNCTION
+        for name, line, lines in _too_long(ast.parse(path.read_text()))
     ]
     assert not long, long
 
@@ -53,9 +61,9 @@ def test_nothing_reaches_outside_the_package_by_parents():
     assert not reaching, reaching
 
 
-def test_the_rules_see_a_long_function(tmp_path):
-    """The length rule counts what it should: a 81-line function is one too long."""
-    body = "\n".join(f"    x{i} = {i}" for i in range(80))
-    tree = ast.parse(f"def f():\n{body}\n")
-    (node,) = _functions(tree)
-    assert node.end_lineno - node.lineno + 1 == LONGEST_FUNCTION + 1
+def test_the_length_rule_flags_81_lines_and_passes_80():
+    def source(lines):  # a def line and its body, ``lines`` in all
+        return "def f():\n" + "\n".join(f"    x{i} = {i}" for i in range(lines - 1)) + "\n"
+
+    assert _too_long(ast.parse(source(LONGEST_FUNCTION + 1))) == [("f", 1, LONGEST_FUNCTION + 1)]
+    assert _too_long(ast.parse(source(LONGEST_FUNCTION))) == []

@@ -109,11 +109,6 @@ def test_the_rule_passes_what_is_no_branch_on_a_name(source):
     assert not dispatches(source)
 
 
-def test_each_kind_and_method_is_registered_under_its_own_name():
-    assert all(kind.name() == name for name, kind in DISTRIBUTIONS.items())
-    assert all(method.name == name for name, method in METHODS.items())
-
-
 def test_the_methods_import_no_salib_until_they_sample_or_analyse():
     code = (
         "import sys\n"

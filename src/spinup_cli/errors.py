@@ -51,3 +51,6 @@ class BuildError(SpinupError):
     """A compiled kernel could not be built; those built before it are kept."""
 
     exit_code = EXIT_BUILD_FAILED
+
+    def __str__(self):
+        return f"could not build a kernel: {super().__str__()}"

@@ -158,7 +158,7 @@ def indices_markdown(indices):
             f"{design_words(indices, entry['groups'])}.",
             "",
             method.header,
-            "|---|---|---|---|---|",
+            "|" + "---|" * (len(method.indices) + 1),
         ]
         for name, values in entry["indices"].items():
             shown = name + (f" [{units[name]}]" if units.get(name, "-") != "-" else "")

@@ -7,7 +7,6 @@ digits (``0.2921``, not ``0.29209999999999997``).
 """
 
 import difflib
-import math
 
 #: Binary units, largest first.
 BYTE_UNITS = (("EiB", 2**60), ("PiB", 2**50), ("TiB", 2**40), ("GiB", 2**30),
@@ -18,11 +17,9 @@ DURATION_UNITS = (("years", 365.25 * 86400), ("days", 86400), ("h", 3600), ("min
 
 
 def number(value):
-    """A value as messages print it: a float with six significant digits, a
-    non-finite one as Python writes it (``nan``, ``inf``), anything else as ``str``."""
-    if isinstance(value, float):
-        return f"{value:.6g}" if math.isfinite(value) else str(value)
-    return str(value)
+    """A value as messages print it: a float with six significant digits
+    (``nan`` and ``inf`` as Python writes them), anything else as ``str``."""
+    return f"{value:.6g}" if isinstance(value, float) else str(value)
 
 
 def with_unit(value, unit):

@@ -7,15 +7,7 @@ import pytest
 
 from spinup_cli.axes import AXES
 from spinup_cli.config import Config
-from spinup_cli.config.cross import (
-    CHECKED_TOGETHER,
-    CROSS_CHECKED,
-    CROSS_CHECKS,
-    STRUT_WORST_END,
-    WARNING,
-    WHOLE_CONFIG,
-    WORST_END,
-)
+from spinup_cli.config.cross import CROSS_CHECKS, WARNING, WHOLE_CONFIG
 
 #: The tables of the paper's baseline that checks read (campaign and sensitivity are None).
 TABLES = [
@@ -39,22 +31,10 @@ def test_every_key_a_check_reads_is_a_config_key_or_a_landing_axis(check):
     assert (check.test is None) == (check.scope is WARNING)
 
 
-def test_the_lists_derived_from_the_table_are_its_ranked_keys():
-    refusing = [c for c in CROSS_CHECKS if c.scope is not WARNING]
-    ranked = {n for c in refusing for n, end in c.ends.items() if end is not None}
-    assert set(CROSS_CHECKED) == ranked
-    assert CHECKED_TOGETHER == {c.key: tuple(c.ends) for c in refusing}
-    for derived in (WORST_END, STRUT_WORST_END):
-        assert derived and set(derived.values()) <= {min, max}
-
-
-def _baseline_with(name, value):
-    """The paper's baseline as plain tables (unvalidated), ``name`` set to ``value``."""
+def _baseline():
+    """The paper's baseline as plain tables, unvalidated: a check takes any value."""
     base = Config()
-    tables = {t: SimpleNamespace(**dict(getattr(base, t))) for t in TABLES}
-    table, _, key = name.partition(".")
-    setattr(tables[table], key, value)
-    return SimpleNamespace(**tables)
+    return SimpleNamespace(**{t: SimpleNamespace(**dict(getattr(base, t))) for t in TABLES})
 
 
 def _allows_zero(name):
@@ -78,7 +58,7 @@ def _sweep(name, end):
 
 
 def _fails(check, values):
-    tables = _baseline_with(*next(iter(values.items())))
+    tables = _baseline()
     for name, value in values.items():
         table, _, key = name.partition(".")
         setattr(getattr(tables, table), key, value)

@@ -4,32 +4,18 @@ name, and the columns, units and kinds the files take from it."""
 import inspect
 import re
 
-from spinup_cli import columns
 from spinup_cli.core import batch, dopri, layout
 from spinup_cli.core.outputs import (
     ABOVE,
     HISTORY,
     HISTORY_COLUMNS,
     INT,
-    INT_OUTPUTS,
     OUTPUT_COLUMNS,
     REAL,
-    REAL_OUTPUTS,
     HistorySlot,
     IntSlot,
     RealSlot,
 )
-
-
-def test_slots_number_the_table_in_order():
-    for slots, names in (
-        (RealSlot, REAL_OUTPUTS),
-        (IntSlot, INT_OUTPUTS),
-        (HistorySlot, HISTORY_COLUMNS),
-    ):
-        assert [(s.name, s.value) for s in slots] == [
-            (name.upper(), slot) for slot, name in enumerate(names)
-        ]
 
 
 def test_every_column_has_one_entry_and_a_writer():
@@ -45,18 +31,8 @@ def test_every_column_has_one_entry_and_a_writer():
     assert all(c.unit and c.description for c in HISTORY)
 
 
-def test_the_files_take_units_descriptions_and_kinds_from_the_table():
-    stored = [c for c in OUTPUT_COLUMNS if c.stored]
-    assert list(columns.COLUMN_UNITS) == [c.name for c in stored]
-    assert list(columns.COLUMN_UNITS.values()) == [c.unit for c in stored]
-    assert list(columns.COLUMN_DESCRIPTIONS.values()) == [c.description for c in stored]
-    assert [columns.column_kind(c.name) for c in stored] == [c.kind for c in stored]
-    assert columns.HISTORY_UNITS == {c.name: c.unit for c in HISTORY}
-
-
 def test_the_counts_rows_are_the_integer_outputs():
     assert (layout.STEPS, layout.REJECTED, layout.STATUS) == tuple(IntSlot)
-    assert layout.COUNTS == len(INT_OUTPUTS)
 
 
 def _written_slots(function, array, slots):

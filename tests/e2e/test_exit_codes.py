@@ -4,6 +4,7 @@ table ("Exit status"); every exception class of the package is a SpinupError."""
 import ast
 import builtins
 import errno
+import functools
 import importlib
 import re
 from pathlib import Path
@@ -35,6 +36,7 @@ FAILING = (
 )  # one of its two landings fails: a fixed step past its tolerances
 
 
+@functools.cache
 def readme_table():
     """The README's "Exit status" table: status -> its meaning."""
     text = (ROOT / "README.md").read_text()

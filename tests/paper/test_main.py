@@ -19,9 +19,9 @@ def test_an_unknown_target_is_named_and_nothing_is_written(tmp_path):
     assert not (tmp_path / "f.png").exists()
 
 
-def test_every_documented_target_has_a_writer():
+def test_every_target_is_documented():
     from spinup_cli.paper import __main__
 
-    for target in ("fig3", "fig6", "fig7", "fig8", "fig9", "fig10", "sensitivity",
-                   "certification", "report"):  # fmt: skip
-        assert target in __main__.__doc__ and target in TARGETS
+    assert len(TARGETS) >= 9
+    for target in TARGETS:
+        assert target in __main__.__doc__, target

@@ -111,5 +111,5 @@ def test_a_lift_ratio_outside_0_to_1_is_refused_naming_the_key_and_its_bound(val
     with pytest.raises(ConfigError) as error:
         parse_config(f"[aircraft]\nlift_ratio = {value}\n")
     message = str(error.value)
-    assert "lift_ratio" in message
-    assert ("0" if value.startswith("-") else "1") in message.split("lift_ratio", 1)[1]
+    bound = "greater than or equal to 0" if value.startswith("-") else "less than or equal to 1"
+    assert "aircraft.lift_ratio" in message and bound in message, message

@@ -44,7 +44,7 @@ class Baseline:
 
 def is_named(name):
     """Whether ``name`` (any case, spaces around it aside) names the baseline."""
-    return isinstance(name, str) and name.strip().lower() == NAME
+    return name.strip().lower() == NAME
 
 
 def _entry(key, raw):

@@ -5,26 +5,9 @@ command line turns any of them into its line and status in one place
 (:meth:`spinup_cli.cli.LazyCommands.invoke`).
 """
 
-from ..errors import (
-    EXIT_BUILD_FAILED,
-    EXIT_DONE,
-    EXIT_FAILED_POINTS,
-    EXIT_INCOMPLETE,
-    EXIT_INTERRUPTED,
-    EXIT_USAGE,
-    BadUsage,
-    BuildError,
-)
+from ..errors import EXIT_FAILED_POINTS, EXIT_INCOMPLETE, EXIT_INTERRUPTED, BadUsage
 
-__all__ = [
-    "error_line",
-    "EXIT_BUILD_FAILED",
-    "EXIT_DONE",
-    "EXIT_FAILED_POINTS",
-    "EXIT_INCOMPLETE",
-    "EXIT_INTERRUPTED",
-    "EXIT_USAGE",
-]
+__all__ = ["error_line", "EXIT_FAILED_POINTS", "EXIT_INCOMPLETE", "EXIT_INTERRUPTED"]
 
 
 def error_line(error):
@@ -33,6 +16,4 @@ def error_line(error):
     other kind as spinup's other messages begin."""
     if isinstance(error, BadUsage):
         return f"Error: {error}"
-    if isinstance(error, BuildError):
-        return f"spinup: could not build a kernel: {error}"
     return f"spinup: {error}"

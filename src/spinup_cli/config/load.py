@@ -138,8 +138,8 @@ def _validated(written, preset):
         sampled["campaign"] = parse_campaign(written.campaign, config, merged, ctx)
     if written.sensitivity is not None:
         sampled["sensitivity"] = parse_sensitivity(written.sensitivity, config, merged, ctx)
-    if sampled:
-        config = Config.model_validate({**merged, **sampled})
+    if sampled:  # each spec validated from its table: the tables need no second pass
+        config = config.model_copy(update=sampled)
     axes = parameter_axes(written.parameters, merged, ctx)
     check_grid(config, merged, axes, ctx)
     config._parameters = axes

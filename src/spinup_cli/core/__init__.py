@@ -1,8 +1,9 @@
 """The compiled core: the landing's right-hand side and its integrators.
 
 Unit-free numba kernels (hapsira's ``core`` layout) that know nothing of TOML,
-pandas or click. :mod:`.types` holds the plain data they take and is importable
-without numba; :mod:`.rhs` and the Dormand-Prince modules compile on import:
+pandas or click. :mod:`.types` holds the plain data they take and
+:mod:`.outputs` the table of their output columns, both importable without
+numba; :mod:`.rhs` and the Dormand-Prince modules compile on import:
 :mod:`.tableau`, :mod:`.layout`, :mod:`.stages`, :mod:`.control`,
 :mod:`.dense`, :mod:`.events`, and the step loops :mod:`.dopri` (one landing)
 and :mod:`.batch` (lanes of landings).

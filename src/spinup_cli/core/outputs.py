@@ -2,10 +2,11 @@
 kernel's slot of each column a kernel writes (docs/output.md).
 
 :data:`OUTPUT_COLUMNS` holds a sweep's result columns in file order, and the
-two the kernels report for the checks of a landing's validity alone
-(``stored`` false). A column the kernel writes has a slot in its real or its
-integer outputs, in the table's order: :class:`RealSlot` and :class:`IntSlot`
-name them, generated from the table, and :data:`HISTORY` does the same for
+two the kernels report for the columns computed from them and for the
+validity checks, not stored themselves (``stored`` false). A column the
+kernel writes has a slot in its real or its integer outputs, in the table's
+order: :class:`RealSlot` and :class:`IntSlot` name them, generated from the
+table, and :data:`HISTORY` does the same for
 the columns of a time history (:class:`HistorySlot`). The kernels and the
 Python side address every slot by these names; no other place numbers them.
 

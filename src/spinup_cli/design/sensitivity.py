@@ -16,9 +16,9 @@ import warnings
 import numpy as np
 
 from ..axes import AXES, axis_array
-from ..config.campaign import CampaignSpec
 from ..config.distributions import Distribution
 from ..config.sensitivity_methods import METHODS
+from ..config.specs import CampaignSpec
 from ..errors import BadUsage
 from .campaign import Campaign
 

@@ -1,7 +1,7 @@
 """Execution: chunks of points solved over local worker processes or a Dask cluster.
 
-:mod:`.chunks` cuts a design into chunks and runs them on local processes;
-:mod:`.cluster` runs the same chunks on Dask; :mod:`.progress` is the meter
+:mod:`.chunks` cuts a design into chunks; :mod:`.local` runs them on local
+processes; :mod:`.cluster` runs the same chunks on Dask; :mod:`.progress` is the meter
 a sweep is handed; :mod:`.interface` the two interfaces a sweep takes,
 :class:`~.interface.Backend` and :class:`~.interface.ProgressMeter`. Chunk
 boundaries depend on the design alone, so results are the same to the bit

@@ -1,6 +1,6 @@
 """What a backend and a progress meter offer a sweep: the two interfaces it is handed.
 
-:class:`~.chunks.LocalProcesses` and :class:`~.cluster.DaskCluster` are
+:class:`~.local.LocalProcesses` and :class:`~.cluster.DaskCluster` are
 backends; :mod:`.progress` holds the meters. A sweep takes any object that
 offers these methods, so a test or a caller can hand in its own.
 """

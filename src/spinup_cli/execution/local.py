@@ -84,14 +84,8 @@ class LocalProcesses:
     """Chunks solved on this machine: in this process, or in a thread of it
     beside ``workers - 1`` worker processes.
 
-    The backend interface, shared with :class:`spinup_cli.execution.cluster.DaskCluster`:
-    ``open()`` (raises :class:`~.chunks.BackendUnavailable`), ``needs_compile(problem)``
-    (whether ``prepare`` will compile), ``prepare(problem, grid)`` (loads what
-    this process needs before any chunk: here the kernels), ``solve(problem, grid,
-    plan, chunks)`` yielding ``(chunk, columns)`` in completion order (raises
-    :class:`~.chunks.ChunksLost`; ``chunks`` an iterable with ``len`` and ``points``,
-    as :class:`~.chunks.PendingChunks`), and ``close()``. An interrupt
-    (KeyboardInterrupt) stops every worker within about a second.
+    A :class:`~.interface.Backend`, as :class:`~.cluster.DaskCluster` is;
+    ``prepare`` loads the kernels here.
     """
 
     def __init__(self, workers=2, in_process_points=IN_PROCESS_POINTS, start_method=None):

@@ -52,7 +52,7 @@ def sweep(
     BackendUnavailable
         The backend cannot start.
     ChunksLost
-        It stopped part-way (:mod:`spinup_cli.execution.local`).
+        It stopped part-way (:mod:`spinup_cli.execution.chunks`).
     """
     import pandas as pd
 

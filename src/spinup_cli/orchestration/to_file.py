@@ -202,7 +202,7 @@ def _annotate(output, annotate):
     except OSError as exc:
         raise SweepIncomplete(
             f"{write_error(exc)}: {output} holds every row, without what is added "
-            "to its metadata; rerun with --resume once that is fixed"
+            f"to its metadata; {RESUME} once that is fixed"
         ) from None
 
 
@@ -252,7 +252,7 @@ def _sweep_locked(config, output, resume, force, progress, backend, log, started
             tmp.unlink(missing_ok=True)
         where = str(backend)  # where the chunks ran, known now (and before a Dask close)
     except KeyboardInterrupt:
-        raise SweepInterrupted(kept(checkpoints, plan, resumed, RESUME)) from None
+        raise SweepInterrupted(kept(checkpoints, plan, resumed)) from None
     except OSError as exc:
         raise SweepIncomplete(_stopped_by(exc, checkpoints, plan)) from None
     finally:
@@ -313,7 +313,7 @@ def _stopped_by(exc, checkpoints, plan):
     if is_disk_full(exc):
         then = "free some space, then rerun with --resume"
     else:
-        then = "rerun with --resume once that is fixed"
+        then = f"{RESUME} once that is fixed"
     return f"{write_error(exc)}; {kept(checkpoints, plan, True, then)}"
 
 

@@ -5,6 +5,7 @@ closest combination (paper.analysis.sensitivity_case gives each), its total
 indices by input, and what they say of the pre-spun to static ratio.
 """
 
+from .analysis import SENSITIVITY_OUTPUTS
 from .loads import switches_text
 from .reference import PRESPUN_RATIO
 
@@ -12,7 +13,6 @@ from .reference import PRESPUN_RATIO
 FRICTION = "friction."
 VERTICAL = ("aircraft.gear_stiffness", "aircraft.gear_damping", "tire.vertical_stiffness",
             "tire.radius", "sink_rate")  # fmt: skip
-OUTPUTS = ("static", "prespun", "ratio")
 
 
 def sensitivity_headline(case):
@@ -77,7 +77,7 @@ def _indices_table(cases, inputs):
     for name in inputs:
         cells = []
         for case in cases:
-            for output in OUTPUTS:
+            for output in SENSITIVITY_OUTPUTS:
                 shown = output == "static" or case["skids"]
                 value = case["outputs"][output]["indices"][name]["ST"] if shown else None
                 cells.append("–" if value is None else f"{value:.3f}")

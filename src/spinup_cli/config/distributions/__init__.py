@@ -10,7 +10,7 @@ new class here and nothing elsewhere.
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, get_args
 
 from pydantic import Field, TypeAdapter, ValidationError
 
@@ -22,20 +22,14 @@ from .discrete import Choice, Empirical
 
 __all__ = ["DISTRIBUTIONS", "Distribution", "RangeSpec", "describe", "input_ends"]
 
-#: Each kind by its name, in the order messages list them.
-DISTRIBUTIONS = {
-    kind.name(): kind
-    for kind in (Normal, Lognormal, Uniform, Triangular, Weibull, Choice, Empirical)
-}
+#: Every kind, in the order messages list them: the one list a new kind joins.
+KINDS = Normal | Lognormal | Uniform | Triangular | Weibull | Choice | Empirical
 
+#: Each kind by its name.
+DISTRIBUTIONS = {kind.name(): kind for kind in get_args(KINDS)}
 
 #: A distribution's table, told apart by its ``distribution`` key.
-DISTRIBUTION_SPEC = TypeAdapter(
-    Annotated[
-        Normal | Lognormal | Weibull | Uniform | Triangular | Choice | Empirical,
-        Field(discriminator="distribution"),
-    ]
-)
+DISTRIBUTION_SPEC = TypeAdapter(Annotated[KINDS, Field(discriminator="distribution")])
 
 
 def _spec_error(kind, spec, error):

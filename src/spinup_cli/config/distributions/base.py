@@ -35,15 +35,6 @@ class Distribution:
 
         return DISTRIBUTIONS[self.kind].of(self)
 
-    def cdf(self, x):
-        return self.law.cdf(x)
-
-    def ppf(self, p, ndtri=None):
-        return self.law.ppf(p, ndtri)
-
-    def quantile(self, q):
-        return self.law.quantile(q)
-
     def window(self):
         return self.law.window()
 
