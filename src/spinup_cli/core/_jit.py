@@ -31,10 +31,17 @@ numba.config.CACHE_DIR = str(CACHE_DIR)
 # worker with several threads) can run chunks at the same time.
 OPTIONS = {"error_model": "numpy", "nogil": True}
 jit = numba.njit(cache=True, **OPTIONS)
-# Helpers of the step loop are inlined into their callers in numba's own IR.
-# Arrays they take are still reference-counted (atomically) unless the helper's
-# control flow is simple: dopri.py keeps loops and rare branches out of them.
+# Helpers of the step loop that take arrays are inlined into their callers in
+# numba's own IR, where numba then drops the (atomic) reference counts of
+# those arrays, as far as the helper's control flow is simple: dopri.py keeps
+# loops and rare branches out of them. numba's inlining copies the callee's IR
+# and types it again at every call site, so it is the bulk of a kernel's
+# compile time and memory.
 inline = numba.njit(cache=True, inline="always", **OPTIONS)
+# Helpers that take numbers only (and NamedTuples of numbers) are compiled
+# once each and marked for LLVM to inline (`alwaysinline`): the same machine
+# code after inlining, with nothing to count, at a fraction of the compile.
+scalar_inline = numba.njit(cache=True, forceinline=True, **OPTIONS)
 
 
 def is_cached(dispatcher, leading=None):

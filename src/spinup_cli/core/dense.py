@@ -4,7 +4,7 @@ Shampine's 4th-order interpolant of the Dormand-Prince step
 (:data:`.tableau.DENSE`), evaluated at a fraction ``theta`` of the step.
 """
 
-from ._jit import inline, jit
+from ._jit import inline, jit, scalar_inline
 from .rhs import (
     UNSPRUNG,
     UNSPRUNG_RATE,
@@ -13,7 +13,7 @@ from .rhs import (
 from .tableau import DENSE
 
 
-@inline
+@scalar_inline
 def dense_weights(theta):
     """The dense output's weights ``w_s(θ) = Σ_j P[s,j] θ^(j+1)``, s = 0..6 (Shampine)."""
     t2 = theta * theta

@@ -76,7 +76,10 @@ def _store_lane(lanes_p, p, point, lane):
     return _compiled("store_lane", "lanes_p, p, point, lane", "\n    ".join(copies) or "pass", p)
 
 
-@overload(lane_model, inline="always")
+# Inlined by LLVM, not in numba's IR: taken at every stage of every lane, it
+# was the per-lane kernel's largest copy of IR to type; its code is straight,
+# so the reference counts of the arrays it reads pair up and are dropped.
+@overload(lane_model, jit_options={"forceinline": True})
 def _lane_model(lanes_p, lane):
     if not any(varies for _, varies in _varying(lanes_p)):
         return lambda lanes_p, lane: lanes_p

@@ -11,7 +11,7 @@ rows (UNSPRUNG).
 """
 
 from ..physics import energy, friction, gear, tire, wear, wheel
-from ._jit import inline
+from ._jit import inline, scalar_inline
 from .types import LOAD_GEAR, LOAD_RAMP, RADIUS_DYNAMIC, TwoMassModel
 
 Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
@@ -24,21 +24,21 @@ RHS_INPUTS = 4
 # tolerances; weighing it too would change every step, and so every other
 # result.
 
-strut_force = inline(gear.strut_force)
-strut_acceleration = inline(gear.strut_acceleration)
-unsprung_acceleration = inline(gear.unsprung_acceleration)
-tire_load = inline(gear.tire_load)
-ramp_tire_load = inline(gear.ramp_tire_load)
-spring_load = inline(tire.spring_load)
-rolling_radius = inline(tire.rolling_radius)
-slip_velocity = inline(tire.slip_velocity)
-slip_ratio = inline(tire.slip_ratio)
-stribeck_fraction = inline(friction.stribeck_fraction)
-bristle_rate = inline(friction.bristle_rate)
-friction_coefficient = inline(friction.friction_coefficient)
-wheel_acceleration = inline(wheel.wheel_acceleration)
-wear_rate = inline(wear.wear_rate)
-friction_power = inline(energy.friction_power)
+strut_force = scalar_inline(gear.strut_force)
+strut_acceleration = scalar_inline(gear.strut_acceleration)
+unsprung_acceleration = scalar_inline(gear.unsprung_acceleration)
+tire_load = scalar_inline(gear.tire_load)
+ramp_tire_load = scalar_inline(gear.ramp_tire_load)
+spring_load = scalar_inline(tire.spring_load)
+rolling_radius = scalar_inline(tire.rolling_radius)
+slip_velocity = scalar_inline(tire.slip_velocity)
+slip_ratio = scalar_inline(tire.slip_ratio)
+stribeck_fraction = scalar_inline(friction.stribeck_fraction)
+bristle_rate = scalar_inline(friction.bristle_rate)
+friction_coefficient = scalar_inline(friction.friction_coefficient)
+wheel_acceleration = scalar_inline(wheel.wheel_acceleration)
+wear_rate = scalar_inline(wear.wear_rate)
+friction_power = scalar_inline(energy.friction_power)
 
 
 def two_mass(p):
@@ -64,7 +64,7 @@ def state_rows(unsprung):
     return STATE_SIZE if unsprung is not None else UNSPRUNG
 
 
-@inline
+@scalar_inline
 def gear_forces(z, zdot, zu, zudot, p, unsprung):
     """``(F_s [N], F_R [N], z̈_u [m/s^2])``: the strut's force, the load on one tire,
     and the unsprung mass's acceleration.
@@ -98,7 +98,7 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
     return strut, load, 0.0
 
 
-@inline
+@scalar_inline
 def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     """Everything at the contact patch for one state.
 
@@ -127,7 +127,7 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     return strut, load, radius, vr, slip_ratio(vr, per_speed), dbristle, mu, zuddot
 
 
-@inline
+@scalar_inline
 def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     """Time derivatives of the state and what the integrator observes there.
 
