@@ -310,13 +310,22 @@ THREE_INPUTS = (
     '"tire.vertical_stiffness" = { distribution = "uniform", min = 1.5e6, max = 1.9e6 }\n'
 )
 
+# FIXED_MASS's landings on an oleo-pneumatic strut: tests/solve/test_oleo.py's
+# strut for the baseline's four main struts together (not a sourced one).
+OLEO = FIXED_MASS + (
+    '[strut]\nmodel = "oleo"\nstroke = 0.6\npneumatic_area = 0.28\n'
+    "extended_pressure = 5.0e6\nair_volume = 0.21\npolytropic_exponent = 1.1\n"
+    "oil_density = 850.0\nhydraulic_area = 0.25\norifice_area = 0.004\n"
+    "discharge_coefficient = 0.7\n"
+)
+
 
 def parameter_costs(repeats=5):
     """Per-landing seconds of the batched kernel (width 64, one core), in turns:
     ``(without parameter axes, every lane a mass of its own, a campaign of
-    three parameter inputs, their steps)``."""
+    three parameter inputs, their steps, the grid on the oleo strut, its steps)``."""
     timed = {}
-    for text in (FIXED_MASS, MASS_AXIS, THREE_INPUTS):
+    for text in (FIXED_MASS, MASS_AXIS, THREE_INPUTS, OLEO):
         config = parse_config(text)
         problem, grid = Problem.from_config(config), design_of(config)
         points = grid.points()
@@ -327,8 +336,16 @@ def parameter_costs(repeats=5):
             start = time.perf_counter()
             solve_points(problem, points)
             times.append((time.perf_counter() - start) / PARAMETER_POINTS)
-    fixed, axis, campaign = (min(timed[t][3]) for t in (FIXED_MASS, MASS_AXIS, THREE_INPUTS))
-    return fixed, axis, campaign, *(timed[t][2] for t in (FIXED_MASS, MASS_AXIS, THREE_INPUTS))
+    texts = (FIXED_MASS, MASS_AXIS, THREE_INPUTS)
+    fixed, axis, campaign = (min(timed[t][3]) for t in texts)
+    return (
+        fixed,
+        axis,
+        campaign,
+        *(timed[t][2] for t in texts),
+        min(timed[OLEO][3]),
+        timed[OLEO][2],
+    )
 
 
 def campaign_config(folder, landings):
@@ -377,12 +394,20 @@ def main():
     if vector_width() != "LLVM's default":
         narrow = kernel_in_child(paper_text, SPINUP_PREFER_512_BIT="0")
         rows.append(("(c) batched kernel, width 64, 256-bit vectors (LLVM's default)", narrow))
-    fixed_mass, mass_axis, campaign_lanes, fixed_steps, axis_steps, campaign_steps = (
-        parameter_costs()
-    )
+    (
+        fixed_mass,
+        mass_axis,
+        campaign_lanes,
+        fixed_steps,
+        axis_steps,
+        campaign_steps,
+        oleo,
+        oleo_steps,
+    ) = parameter_costs()
     rows.append(("(f) batched kernel, width 64, static wheels, one mass", fixed_mass))
     rows.append(("(f) the same, aircraft.mass a parameter axis, every lane its own", mass_axis))
     rows.append(("(f) a campaign of three parameter inputs, every lane its own", campaign_lanes))
+    rows.append(("(f) the grid of one mass on the oleo-pneumatic strut", oleo))
     compared = against(AGAINST, paper_text) if AGAINST else None
     if compared:
         rows.append(
@@ -456,6 +481,10 @@ def main():
         f"- a campaign of static wheels whose mass, sigma0 and tire stiffness differ in "
         f"every lane over one mass for the grid: {campaign_lanes / fixed_mass:.3f}x per "
         f"landing ({campaign_steps:.0f} steps a landing; the same passes)",
+        f"- the grid of one mass on the oleo-pneumatic strut (its air spring's power "
+        f"keeps the stage loop from vectorising) over the linear strut: "
+        f"{oleo / fixed_mass:.3f}x per landing ({oleo_steps:.0f} steps a landing; the "
+        "same passes)",
         *(
             [
                 f"- this tree's batched kernel over {AGAINST}'s: {compared[0] / compared[1]:.3f}x "

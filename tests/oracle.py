@@ -40,6 +40,25 @@ def static_radius(p=B747):
     return p["R"] - p["m"] * p["g"] / p["n"] / p["kt"] / 3
 
 
+P_ATM = 101325.0  # Pa, ISO 2533's sea level
+
+
+def oleo_preload(o):
+    """A_a (p_a0 - p_atm): the air spring's force at full extension [N]."""
+    return o["Aa"] * (o["pa0"] - P_ATM)
+
+
+def oleo_strut(s, sd, o):
+    """F_a + F_h of docs/model.md's oleo strut, with its stiff end stops [N]:
+    below full extension F_0 + k_stop s, past the stroke S an extra k_stop (s - S);
+    the orifice over the whole travel."""
+    oil = o["rho"] * o["Ah"] ** 3 * sd * abs(sd) / (2 * (o["Cd"] * o["An"]) ** 2)
+    if s < 0:
+        return oleo_preload(o) + o["k_stop"] * s + oil
+    air = o["Aa"] * (o["pa0"] * (o["V0"] / (o["V0"] - o["Aa"] * s)) ** o["n"] - P_ATM)
+    return air + oil + (o["k_stop"] * (s - o["S"]) if s > o["S"] else 0.0)
+
+
 def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
     """The landing as scipy takes it: ``(rhs, contact, y0)``, from docs/model.md.
 
@@ -53,11 +72,17 @@ def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
     r_static = static_radius(p)
     two_mass = vertical_load == "tire"
 
+    oleo = p.get("oleo")  # Milwitzky & Cook's strut: a dict of its constants, or None
+
     def strut(y):
         z, zd = y[0], y[1]
         if two_mass:
             z, zd = z - y[5], zd - y[6]
-        return p["c"] * zd + p["k"] * z
+        if oleo is None:
+            return p["c"] * zd + p["k"] * z
+        force = oleo_strut(z, zd, oleo)
+        # The one-mass gear's rigid tire cannot hold the aircraft down.
+        return force if two_mass else max(force, 0.0)
 
     def contact(y):
         w, zt = y[2], y[3]
@@ -86,7 +111,8 @@ def model(s0, v, sink, vertical_load="gear", limit=1.0, p=B747, energy=False):
             rates += [mu * F * lam * v, mu * F * v]  # F_x v_r, and the drag's power F_x v
         return rates
 
-    y0 = [0.0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
+    z0 = 0.0 if oleo is None else -oleo_preload(oleo) / oleo["k_stop"]  # on its top stop
+    y0 = [z0, sink, (1 - s0) * v / r_static, 0.0, 0.0]
     y0 += [0.0, sink] if two_mass else []
     return rhs, contact, y0 + [0.0, 0.0] if energy else y0
 

@@ -102,6 +102,16 @@ PARAMETERS = {
     "aircraft.gravity": ("m/s^2", "gravitational acceleration g"),
     "aircraft.lift_ratio": ("-", "wing lift L/W on the sprung mass (eq. 1 with lift)"),
     "strut.stroke": ("m", "strut stroke S: the compression at which it bottoms"),
+    "strut.model": ("-", "model switch: the linear strut or the oleo-pneumatic one"),
+    "strut.pneumatic_area": ("m^2", "the oleo's pneumatic area A_a, all struts together"),
+    "strut.extended_pressure": ("Pa", "the oleo's absolute air pressure p_a0 at full extension"),
+    "strut.air_volume": ("m^3", "the oleo's air volume V_0 at full extension, all struts"),
+    "strut.polytropic_exponent": ("-", "the oleo's polytropic exponent n"),
+    "strut.oil_density": ("kg/m^3", "the oleo's oil density rho"),
+    "strut.hydraulic_area": ("m^2", "the oleo's hydraulic area A_h, all struts together"),
+    "strut.orifice_area": ("m^2", "the oleo's net orifice area A_n, all struts together"),
+    "strut.discharge_coefficient": ("-", "the oleo's orifice discharge coefficient C_d"),
+    "strut.stop_stiffness": ("N/m", "stiffness of the oleo's end stops (a numerical rigid link)"),
     "tire.radius": ("m", "unloaded tire radius R"),
     "tire.mass": ("kg", "tire mass"),
     "tire.vertical_stiffness": ("N/m", "tire vertical stiffness k_t"),
@@ -129,7 +139,7 @@ PARAMETERS = {
 
 
 #: Parameter axes of strings: the points of each value run in kernel calls of their own.
-SWITCH_AXES = ("model.vertical_load", "model.rolling_radius", "model.wear_slip")
+SWITCH_AXES = ("model.vertical_load", "model.rolling_radius", "model.wear_slip", "strut.model")
 
 
 #: The parameter axis of aircraft presets: a name that stands for many values

@@ -7,6 +7,7 @@ import pytest
 
 from spinup_cli.aircraft import presets
 from spinup_cli.axes import PARAMETERS
+from spinup_cli.config.cross import OLEO_KEYS
 from spinup_cli.config.load import parse_config
 from spinup_cli.solve.model import derived_values
 
@@ -28,6 +29,11 @@ PUBLISHED = {
     "B744": (16, "H49x19-22"),
 }
 
+# The oleo strut's keys: a preset that gives none of them lands on its linear strut.
+OLEO_ONLY = {f"strut.{key}" for key in OLEO_KEYS if key != "stroke"} | {
+    "strut.model",
+    "strut.stop_stiffness",
+}
 # Every key of [aircraft], [strut], [tire] and [rim] the model takes, as the sweepable
 # parameters name them, but the preset itself and the optional tread density.
 MODEL_KEYS = tuple(
@@ -37,6 +43,7 @@ MODEL_KEYS = tuple(
     # lift_ratio is the landing's, not the type's: a preset's linear strut is
     # designed without lift, and the preset leaves it at the config's 0.
     and name not in ("aircraft.preset", "tire.tread_density", "aircraft.lift_ratio")
+    and name not in OLEO_ONLY
 )
 SI_UNITS = {si for _, si in presets.UNITS.values()} | {"N/m", "N s/m", "kg m^2"}
 

@@ -19,6 +19,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..physics import gear, tire
+from ..physics.strut import ATMOSPHERIC_PRESSURE
 
 WHOLE_CONFIG = ""  # the scope of a check across tables: Config's validator runs it
 WARNING = None  # the scope of a check that warns (spinup check), never refuses
@@ -123,6 +124,37 @@ def _rolling_radius(config):
     return None
 
 
+#: The oleo's keys that strut.model = "oleo" needs, in the order a message names them.
+OLEO_KEYS = ("stroke", "pneumatic_area", "extended_pressure", "air_volume", "polytropic_exponent",
+             "oil_density", "hydraulic_area", "orifice_area", "discharge_coefficient")  # fmt: skip
+
+
+def _oleo_given(strut):
+    missing = [key for key in OLEO_KEYS if getattr(strut, key) is None]
+    if strut.model == "oleo" and missing:
+        return f'model = "oleo" needs {", ".join(missing)}; give them in [strut] (docs/model.md)'
+    return None
+
+
+def _oleo_above_atmosphere(strut):
+    if strut.model == "oleo" and strut.extended_pressure <= ATMOSPHERIC_PRESSURE:
+        return (
+            f"must be above the atmosphere's {ATMOSPHERIC_PRESSURE:g} Pa (an absolute "
+            f"pressure at full extension), got {strut.extended_pressure:g}"
+        )
+    return None
+
+
+def _oleo_air_volume(strut):
+    if strut.model == "oleo" and strut.air_volume <= strut.pneumatic_area * strut.stroke:
+        return (
+            f"must be larger than pneumatic_area times stroke "
+            f"({strut.pneumatic_area * strut.stroke:.6g} m^3), the volume the stroke "
+            f"sweeps, got {strut.air_volume:g}"
+        )
+    return None
+
+
 def _wheel_mass(config):
     if config.wheel.inertia is None and config.tire.mass + config.rim.mass <= 0:
         return "tire and rim have no mass; give [wheel] inertia"
@@ -145,6 +177,13 @@ CROSS_CHECKS = (
     CrossCheck("solver.duration", "solver",
                {"solver.method": None, "solver.step": None, "solver.max_step": None,
                 "solver.max_steps": None, "solver.duration": None}, _step_budget),
+    CrossCheck("strut.model", "strut",
+               {"strut.model": None, **{f"strut.{key}": None for key in OLEO_KEYS}}, _oleo_given),
+    CrossCheck("strut.extended_pressure", "strut",
+               {"strut.model": None, "strut.extended_pressure": min}, _oleo_above_atmosphere),
+    CrossCheck("strut.air_volume", "strut",
+               {"strut.model": None, "strut.air_volume": min, "strut.pneumatic_area": max,
+                "strut.stroke": max}, _oleo_air_volume),
     CrossCheck("tire.radius", WHOLE_CONFIG, {"tire.radius": min, "rim.radius": max}, _tire_on_rim),
     CrossCheck("tire.vertical_stiffness", WHOLE_CONFIG,
                {"aircraft.mass": max, "aircraft.gravity": max, "aircraft.main_gear_wheels": min,

@@ -69,9 +69,27 @@ class Aircraft(_Table):
 
 
 class Strut(_Table):
+    # "linear": k and c of [aircraft] (eqs. 1-2); "oleo": the oleo-pneumatic
+    # strut of Milwitzky & Cook from the keys below (docs/model.md).
+    model: Literal["linear", "oleo"] = "linear"
     # m: the compression at which the strut bottoms; None where it is not known
     # (the paper gives none). A preset takes its design stroke (docs/aircraft.md).
     stroke: float | None = Field(None, gt=0)
+    # The oleo, all main-gear struts together; unused by the linear strut.
+    pneumatic_area: float | None = Field(None, gt=0)  # A_a [m^2]
+    extended_pressure: float | None = Field(None, gt=0)  # p_a0, absolute, extended [Pa]
+    air_volume: float | None = Field(None, gt=0)  # V_0, extended [m^3]
+    polytropic_exponent: float | None = Field(None, ge=1.0, le=1.4)  # n [-]
+    oil_density: float | None = Field(None, gt=0)  # rho [kg/m^3]
+    hydraulic_area: float | None = Field(None, gt=0)  # A_h [m^2]
+    orifice_area: float | None = Field(None, gt=0)  # A_n [m^2]
+    discharge_coefficient: float | None = Field(None, gt=0)  # C_d [-]
+    # N/m: the end stops' stiffness, the numerical rigid link (docs/model.md).
+    stop_stiffness: float = Field(1.0e10, gt=0)
+
+    @model_validator(mode="after")
+    def _cross_checks(self):
+        return _passing(self, "strut")
 
 
 class Tire(_Table):
@@ -345,7 +363,10 @@ class Config(_Table):
         # that a config that sets none of them keeps its hash (and --resume).
         if data["aircraft"]["preset"] is None:
             del data["aircraft"]["preset"]
-        if data["strut"]["stroke"] is None:
+        strut = data["strut"]
+        if strut["model"] == "linear":  # as before the oleo: only the stroke
+            data["strut"] = strut = {"stroke": strut["stroke"]}
+        if strut["stroke"] is None and len(strut) == 1:
             del data["strut"]
         if data["aircraft"]["lift_ratio"] == 0.0:
             del data["aircraft"]["lift_ratio"]

@@ -41,7 +41,9 @@ inline = numba.njit(cache=True, inline="always", **OPTIONS)
 # Helpers that take numbers only (and NamedTuples of numbers) are compiled
 # once each and marked for LLVM to inline (`alwaysinline`): the same machine
 # code after inlining, with nothing to count, at a fraction of the compile.
-scalar_inline = numba.njit(cache=True, forceinline=True, **OPTIONS)
+# So is a stage's loop over lanes (stages.rates_of_lanes), whose arrays are
+# counted once a stage, outside the loop.
+llvm_inline = numba.njit(cache=True, forceinline=True, **OPTIONS)
 
 
 def is_cached(dispatcher, leading=None):

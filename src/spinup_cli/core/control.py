@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ._jit import inline, scalar_inline
+from ._jit import inline, llvm_inline
 from .layout import ACCEPT, FAIL, REJECT, REJECTED, STATUS
 from .rhs import (
     BRISTLE,
@@ -59,13 +59,13 @@ def row_error(K, i, lane):
     return difference
 
 
-@scalar_inline
+@llvm_inline
 def row_atol(i, atol, bristle_atol):
     """Row ``i``'s absolute tolerance [row's unit]: the bristle row's, or every other's."""
     return bristle_atol if i == BRISTLE else atol
 
 
-@scalar_inline
+@llvm_inline
 def bristle_tolerance(atol, sigma0):
     """The bristle row's absolute tolerance ``atol / σ0`` [m] (σ0 [1/m]): z̃'s
     natural size is μ / σ0, so that atol weighs it as it weighs a row of
@@ -145,7 +145,7 @@ def divided_error_norm(Y, Y_new, K, h, atol, rtol, bristle_atol, lane, rows):
 STICK_STEPS = 10.0
 
 
-@scalar_inline
+@llvm_inline
 def stick_step(load, p):
     """The longest adaptive step [s] under the load ``load`` [N per tire]: a
     tenth of the period ``2π / ω_b`` of the bristles' stick oscillation
@@ -157,14 +157,14 @@ def stick_step(load, p):
     return (2.0 * math.pi / STICK_STEPS) / rate
 
 
-@scalar_inline
+@llvm_inline
 def step_limit(max_step, load, p):
     """The adaptive step's bound [s]: [solver] max_step, or :func:`stick_step`
     where it binds (:func:`stick_binds`, the one test every pass makes)."""
     return min(stick_step(load, p), max_step) if stick_binds(max_step, load, p) else max_step
 
 
-@scalar_inline
+@llvm_inline
 def stick_binds(max_step, load, p):
     """Whether :func:`stick_step` is below ``max_step`` [s] under ``load`` [N],
     ``(ω_b max_step)^2 > (2π / STICK_STEPS)^2``: by products alone, so that a
@@ -174,7 +174,7 @@ def stick_binds(max_step, load, p):
     return p.sigma0 * load * p.per_inertia * reach * reach > (2.0 * math.pi / STICK_STEPS) ** 2
 
 
-@scalar_inline
+@llvm_inline
 def reaches_max_step(err, h, max_step):
     """Whether a step of size ``h`` [s] with error ``err <= 1`` grows to ``max_step`` [s].
 
@@ -187,7 +187,7 @@ def reaches_max_step(err, h, max_step):
     return (h * MAX_FACTOR >= max_step) & (err <= reach**5)
 
 
-@scalar_inline
+@llvm_inline
 def control(err, finite, h, retried, s, max_step):
     """Judge a lane's attempted step: ``(outcome, next step [s], rejected, status)``.
 
@@ -228,7 +228,7 @@ def tally(counts, lane, rejected, status):
         counts[STATUS, lane] = status
 
 
-@scalar_inline
+@llvm_inline
 def out_of_steps(steps, rejected, max_steps):
     """Whether a landing that has not ended has used its step budget (scalars)."""
     return steps + rejected >= max_steps

@@ -4,16 +4,19 @@ Shampine's 4th-order interpolant of the Dormand-Prince step
 (:data:`.tableau.DENSE`), evaluated at a fraction ``theta`` of the step.
 """
 
-from ._jit import inline, jit, scalar_inline
+from ._jit import inline, jit, llvm_inline
 from .rhs import (
+    LINEAR_STRUT,
+    OLEO_STRUT,
     UNSPRUNG,
     UNSPRUNG_RATE,
     contact,
+    oleo_strut,
 )
 from .tableau import DENSE
 
 
-@scalar_inline
+@llvm_inline
 def dense_weights(theta):
     """The dense output's weights ``w_s(θ) = Σ_j P[s,j] θ^(j+1)``, s = 0..6 (Shampine)."""
     t2 = theta * theta
@@ -49,7 +52,11 @@ def contact_at(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     scalars only: an array argument would cost two atomic reference counts a
     call.
     """
-    return contact(z, zdot, omega, bristle, zu, zudot, speed, 1.0 / speed, p, unsprung)
+    per_speed = 1.0 / speed
+    state = (z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung)
+    if oleo_strut(p):
+        return contact(*state, OLEO_STRUT)
+    return contact(*state, LINEAR_STRUT)
 
 
 @inline

@@ -88,6 +88,8 @@ def begin(Y, K, obs, lane, speeds, sink_rate, omega0, p, s, stats, counts, S, un
     for i in range(Y.shape[0]):
         Y[i, lane] = 0.0
     # The strut's rate is the sink rate; under the ramp, the clock's rate (core.rhs).
+    # An oleo strut lands on its top stop unloaded (physics.strut), the linear at 0.
+    Y[0, lane] = lane_model(p, lane).strut_start
     Y[1, lane] = 1.0 if p.load_mode == LOAD_RAMP else sink_rate
     Y[2, lane] = omega0
     if unsprung is not None:

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from ._jit import inline, jit, scalar_inline
+from ._jit import inline, jit, llvm_inline
 from .dense import dense_contact, dense_strut
 from .lanes import lane_model
 from .layout import (
@@ -59,13 +59,13 @@ STROKE = PEAKED
 CLIMB_TEST = 1e-3
 
 
-@scalar_inline
+@llvm_inline
 def peak_values(load, mu):
     """The quantities whose peaks a landing reports: ``(F_R [N], |μ| [-], |F_x| [N])``."""
     return load, abs(mu), abs(mu) * load
 
 
-@scalar_inline
+@llvm_inline
 def holds_peak(before, after, peak):
     """Whether a step from ``before`` to ``after`` may hold the running ``peak`` (scalars).
 
@@ -202,7 +202,7 @@ def record_stroke(Y, K, lane, h, speed, p, stats, unsprung):
     stats[PEAK_STROKE, lane] = max(stats[PEAK_STROKE, lane], found)
 
 
-@scalar_inline
+@llvm_inline
 def strut_turns(rate_before, rate_after):
     """Whether a step turns the strut from compressing to extending (rates [m/s],
     scalars): its largest compression then lies inside it."""
@@ -240,7 +240,7 @@ def locate_spinup(Y, K, lane, h, speed, p, before, unsprung):
     return hi
 
 
-@scalar_inline
+@llvm_inline
 def spinup_crossed(spinup_time, before, after):
     """Whether a step from slip ratio ``before`` to ``after`` [-] is the first to
     enter the band |λ| <= SPINUP_SLIP: it ends inside, or crosses it whole.

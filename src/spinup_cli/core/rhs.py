@@ -10,9 +10,9 @@ they always had, in the same order, to the same bits: their kernels have six
 rows (UNSPRUNG).
 """
 
-from ..physics import energy, friction, gear, tire, wear, wheel
-from ._jit import inline, scalar_inline
-from .types import LOAD_GEAR, LOAD_RAMP, RADIUS_DYNAMIC, TwoMassModel
+from ..physics import energy, friction, gear, strut, tire, wear, wheel
+from ._jit import inline, llvm_inline
+from .types import LOAD_GEAR, LOAD_RAMP, RADIUS_DYNAMIC, STRUT_OLEO, TwoMassModel
 
 Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
 STATE_SIZE = 8
@@ -24,21 +24,30 @@ RHS_INPUTS = 4
 # tolerances; weighing it too would change every step, and so every other
 # result.
 
-strut_force = scalar_inline(gear.strut_force)
-strut_acceleration = scalar_inline(gear.strut_acceleration)
-unsprung_acceleration = scalar_inline(gear.unsprung_acceleration)
-tire_load = scalar_inline(gear.tire_load)
-ramp_tire_load = scalar_inline(gear.ramp_tire_load)
-spring_load = scalar_inline(tire.spring_load)
-rolling_radius = scalar_inline(tire.rolling_radius)
-slip_velocity = scalar_inline(tire.slip_velocity)
-slip_ratio = scalar_inline(tire.slip_ratio)
-stribeck_fraction = scalar_inline(friction.stribeck_fraction)
-bristle_rate = scalar_inline(friction.bristle_rate)
-friction_coefficient = scalar_inline(friction.friction_coefficient)
-wheel_acceleration = scalar_inline(wheel.wheel_acceleration)
-wear_rate = scalar_inline(wear.wear_rate)
-friction_power = scalar_inline(energy.friction_power)
+strut_force = llvm_inline(gear.strut_force)
+oleo_force = llvm_inline(strut.oleo_force)
+air_spring_force = llvm_inline(strut.air_spring_force)
+strut_acceleration = llvm_inline(gear.strut_acceleration)
+unsprung_acceleration = llvm_inline(gear.unsprung_acceleration)
+tire_load = llvm_inline(gear.tire_load)
+ramp_tire_load = llvm_inline(gear.ramp_tire_load)
+spring_load = llvm_inline(tire.spring_load)
+rolling_radius = llvm_inline(tire.rolling_radius)
+slip_velocity = llvm_inline(tire.slip_velocity)
+slip_ratio = llvm_inline(tire.slip_ratio)
+stribeck_fraction = llvm_inline(friction.stribeck_fraction)
+bristle_rate = llvm_inline(friction.bristle_rate)
+friction_coefficient = llvm_inline(friction.friction_coefficient)
+wheel_acceleration = llvm_inline(wheel.wheel_acceleration)
+wear_rate = llvm_inline(wear.wear_rate)
+friction_power = llvm_inline(energy.friction_power)
+
+
+@llvm_inline
+def oleo_strut(p):
+    """Whether ``p``'s strut is the oleo-pneumatic one (``strut_mode``), in
+    compiled code."""
+    return p.strut_mode == STRUT_OLEO
 
 
 def two_mass(p):
@@ -56,6 +65,14 @@ def two_mass(p):
 # compiled on its own (batch.land_points) receives the kind as an argument.
 ONE_MASS = None
 TWO_MASS = True
+# The kind of strut, the ``oleo`` argument, passed down the same way:
+# LINEAR_STRUT (None) or OLEO_STRUT. The loops over lanes branch on the
+# model's ``strut_mode`` once, outside the loop (stages.evaluate_lanes), so
+# that the linear strut's loop holds none of the oleo's code: its air
+# spring's power is a call to libm, which would keep the loop from
+# vectorising.
+LINEAR_STRUT = None
+OLEO_STRUT = True
 
 
 @inline
@@ -64,8 +81,25 @@ def state_rows(unsprung):
     return STATE_SIZE if unsprung is not None else UNSPRUNG
 
 
-@scalar_inline
-def gear_forces(z, zdot, zu, zudot, p, unsprung):
+@llvm_inline
+def strut_of(stroke, rate, p, oleo):
+    """The force across the strut [N] at its stroke [m] and rate [m/s]: the
+    linear ``c ṡ + k s`` (eqs. 1-2), or, ``oleo`` OLEO_STRUT, the
+    oleo-pneumatic strut's ``F_a + F_h`` with its end stops (physics.strut)."""
+    if oleo is not None:
+        air = air_spring_force(
+            stroke, p.pneumatic_area, p.air_pressure, p.air_volume, p.polytropic_exponent,
+            p.atmospheric_pressure,
+        )  # fmt: skip
+        return oleo_force(
+            stroke, rate, air, p.orifice_coefficient, p.strut_preload, p.stop_stiffness,
+            p.max_stroke,
+        )  # fmt: skip
+    return strut_force(stroke, rate, p.gear_stiffness, p.gear_damping)
+
+
+@llvm_inline
+def gear_forces(z, zdot, zu, zudot, p, unsprung, oleo):
     """``(F_s [N], F_R [N], z̈_u [m/s^2])``: the strut's force, the load on one tire,
     and the unsprung mass's acceleration.
 
@@ -78,17 +112,22 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
     ``unsprung`` TWO_MASS): the strut works between aircraft and unsprung mass,
     whose displacement is the tire's deflection, ``F_s = k (z - z_u) + c (ż -
     ż_u)``, ``F_R = k_t max(z_u, 0)``, ``m_u z̈_u = m_u g + F_s - n F_R``.
+    The oleo strut (:func:`strut_of`) takes the linear one's place on either
+    gear; on the one-mass gear, whose tire is rigid, its force is not below 0:
+    an aircraft off its top stop is off the ground.
     z [m], ż [m/s], z_u [m], ż_u [m/s].
     """
     if unsprung is not None:
-        strut = strut_force(z - zu, zdot - zudot, p.gear_stiffness, p.gear_damping)
+        strut = strut_of(z - zu, zdot - zudot, p, oleo)
         load = spring_load(zu, p.tire_stiffness)
         return (
             strut,
             load,
             unsprung_acceleration(strut, load, p.wheels, p.per_unsprung_mass, p.gravity),
         )
-    strut = strut_force(z, zdot, p.gear_stiffness, p.gear_damping)
+    strut = strut_of(z, zdot, p, oleo)
+    if oleo is not None and strut < 0.0:
+        strut = 0.0
     if p.load_mode == LOAD_GEAR:
         load = tire_load(strut, p.per_wheels)  # eq. 2
     elif p.load_mode == LOAD_RAMP:
@@ -98,8 +137,8 @@ def gear_forces(z, zdot, zu, zudot, p, unsprung):
     return strut, load, 0.0
 
 
-@scalar_inline
-def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
+@llvm_inline
+def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung, oleo):
     """Everything at the contact patch for one state.
 
     Returns ``(strut, load, radius, slip_vel, slip, bristle_rate, mu, z̈_u)`` in
@@ -108,9 +147,12 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     displacement [m] and rate [m/s] (vertical_load = "tire"; zero otherwise);
     speed: the touchdown speed v [m/s], and per_speed its reciprocal 1/v
     [s/m], taken once a landing (the slip ratio's division becomes a
-    product); unsprung: the kind of model, TWO_MASS where ``p`` has them.
+    product); unsprung: the kind of model, TWO_MASS where ``p`` has them;
+    oleo: the kind of strut, OLEO_STRUT where ``p.strut_mode`` says so.
     """
-    strut, load, zuddot = gear_forces(z, zdot, zu, zudot, p, unsprung)  # eqs. 1-2, or two masses
+    strut, load, zuddot = gear_forces(
+        z, zdot, zu, zudot, p, unsprung, oleo
+    )  # eqs. 1-2, or two masses
     if p.radius_mode == RADIUS_DYNAMIC:
         radius = rolling_radius(load, p.tire_radius, p.rolling_compliance)  # eq. 8
     else:
@@ -127,8 +169,8 @@ def contact(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     return strut, load, radius, vr, slip_ratio(vr, per_speed), dbristle, mu, zuddot
 
 
-@scalar_inline
-def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
+@llvm_inline
+def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung, oleo):
     """Time derivatives of the state and what the integrator observes there.
 
     Returns ``(ż, z̈, dω/dt, dz̃/dt, dV_N/dt, dE_f/dt, ż_u, z̈_u, load [N],
@@ -136,7 +178,7 @@ def rates(z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung):
     the FSAL stage at the end of a step also gives that step's peaks and slip.
     """
     strut, load, radius, vr, slip, dbristle, mu, zuddot = contact(
-        z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung
+        z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung, oleo
     )
     drag = mu * load  # F_x
     return (

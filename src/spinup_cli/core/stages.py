@@ -6,12 +6,14 @@ over lanes that the compiler vectorises.
 
 import math
 
-from ._jit import inline
+from ._jit import inline, llvm_inline
 from .control import bristle_tolerance, row_atol
 from .lanes import lane_model
 from .layout import OBS_LOAD, OBS_MU, OBS_SLIP
 from .rhs import (
     FRICTION_ENERGY,
+    LINEAR_STRUT,
+    OLEO_STRUT,
     RHS_INPUTS,
     UNSPRUNG,
     UNSPRUNG_RATE,
@@ -19,21 +21,34 @@ from .rhs import (
     state_rows,
 )
 from .tableau import SOLUTION, STAGES
+from .types import STRUT_OLEO
 
 
 @inline
 def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
     """Derivatives at the states ``S[:, first:stop]`` into ``out``; observables too if ``observed``.
 
-    The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
-    passed per lane, it vectorises and needs no reference counting. Lanes
-    that are idle compute on stale values, which is cheaper than asking.
-
     speeds: two rows of one value per lane, the touchdown speed v [m/s] and
     its reciprocal 1/v [s/m]. observed: a literal, true where the
     observables are read (at touchdown and at the end of a step, FSAL).
     unsprung: the kind of model (rhs.ONE_MASS or TWO_MASS: whether the state
-    has the unsprung mass's rows).
+    has the unsprung mass's rows). The strut's kind is the model's, the same
+    in every lane: the branch on it is taken once, outside the loop
+    (rhs.OLEO_STRUT).
+    """
+    if p.strut_mode == STRUT_OLEO:
+        rates_of_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung, OLEO_STRUT)
+    else:
+        rates_of_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung, LINEAR_STRUT)
+
+
+@llvm_inline
+def rates_of_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung, oleo):
+    """:func:`evaluate_lanes` for a strut of kind ``oleo`` (rhs.LINEAR_STRUT or OLEO_STRUT).
+
+    The loop over lanes calls :func:`~.rhs.rates` on scalars: with no array
+    passed per lane, it vectorises and needs no reference counting. Lanes
+    that are idle compute on stale values, which is cheaper than asking.
     """
     for lane in range(first, stop):
         zu = S[UNSPRUNG, lane] if unsprung is not None else 0.0
@@ -49,6 +64,7 @@ def evaluate_lanes(S, speeds, p, out, observed, obs, first, stop, unsprung):
             speeds[1, lane],
             lane_model(p, lane),
             unsprung,
+            oleo,
         )
         out[0, lane] = d0
         out[1, lane] = d1

@@ -17,6 +17,7 @@ DEFAULT_WIDTH = 64
 # Model switches of docs/model.md, as the integers the kernels branch on.
 LOAD_GEAR, LOAD_STATIC, LOAD_TIRE, LOAD_RAMP = 0, 1, 2, 3
 RADIUS_DYNAMIC, RADIUS_STATIC = 0, 1
+STRUT_LINEAR, STRUT_OLEO = 0, 1
 METHOD_ADAPTIVE, METHOD_FIXED = 0, 1
 
 # Result codes of one landing: failures are data, not exceptions (diffrax).
@@ -83,9 +84,22 @@ class LandingModel(NamedTuple):
     per_stribeck_velocity: float  # 1/v_s [s/m]
     ramp_load: float  # F_Vmax of vertical_load = "ramp" [N per tire]; 0 otherwise
     per_ramp_time: float  # 1/t_s of vertical_load = "ramp" [1/s]; 0 otherwise
+    # The oleo-pneumatic strut (physics.strut; strut_mode = STRUT_OLEO), all
+    # struts together; unused (0, inf) by the linear strut.
+    pneumatic_area: float  # A_a [m^2]
+    air_pressure: float  # p_a0, absolute at full extension [Pa]
+    air_volume: float  # V_0 at full extension [m^3]
+    polytropic_exponent: float  # n [-]
+    atmospheric_pressure: float  # p_atm [Pa]
+    orifice_coefficient: float  # rho A_h^3 / (2 (C_d A_n)^2) [N s^2/m^2]
+    strut_preload: float  # A_a (p_a0 - p_atm) [N]
+    stop_stiffness: float  # k_stop of the end stops [N/m]
+    max_stroke: float  # S [m], inf where none is given
+    strut_start: float  # the stroke at touchdown [m]: -preload/k_stop, on the top stop unloaded
     load_mode: int  # LOAD_GEAR | LOAD_STATIC | LOAD_TIRE | LOAD_RAMP
     radius_mode: int  # RADIUS_DYNAMIC | RADIUS_STATIC
     wear_slip_mode: int  # index into physics.wear.WEAR_SLIP_MODES
+    strut_mode: int  # STRUT_LINEAR | STRUT_OLEO
 
 
 #: The model of vertical_load = "tire": LandingModel's fields, the unsprung

@@ -20,11 +20,14 @@ from ..core.types import (
     METHOD_FIXED,
     RADIUS_DYNAMIC,
     RADIUS_STATIC,
+    STRUT_LINEAR,
+    STRUT_OLEO,
     LandingModel,
     SolverSettings,
     two_mass_model,
 )
-from ..physics import gear, tire, wheel
+from ..physics import gear, strut, tire, wheel
+from ..physics.strut import ATMOSPHERIC_PRESSURE
 from ..physics.wear import WEAR_SLIP_MODES
 
 
@@ -141,6 +144,48 @@ MODEL_PARAMETERS = {
 
 LOAD_MODES = {"gear": LOAD_GEAR, "static": LOAD_STATIC, "tire": LOAD_TIRE, "ramp": LOAD_RAMP}
 
+#: The oleo strut's fields of LandingModel that are parameters as the config names them.
+OLEO_PARAMETERS = {
+    "pneumatic_area": "strut.pneumatic_area",
+    "air_pressure": "strut.extended_pressure",
+    "air_volume": "strut.air_volume",
+    "polytropic_exponent": "strut.polytropic_exponent",
+}
+
+
+def strut_fields(values):
+    """The strut's fields of :class:`LandingModel` (physics.strut): the oleo's
+    laws, its preload and end stops, and where its stroke starts, from the
+    parameter values; placeholders the linear strut never reads. The ramp
+    integrates no strut: its first row is the clock, which starts at 0."""
+    stroke = values["strut.stroke"]
+    fields = {
+        "stop_stiffness": _number(values["strut.stop_stiffness"]),
+        "max_stroke": math.inf if stroke is None else _number(stroke),
+        "atmospheric_pressure": ATMOSPHERIC_PRESSURE,
+        "strut_mode": STRUT_OLEO if values["strut.model"] == "oleo" else STRUT_LINEAR,
+    }
+    if fields["strut_mode"] == STRUT_LINEAR:
+        unused = {"pneumatic_area": 0.0, "air_pressure": 0.0, "air_volume": 1.0}
+        return {**fields, **unused, "polytropic_exponent": 1.0, "orifice_coefficient": 0.0,
+                "strut_preload": 0.0, "strut_start": 0.0}  # fmt: skip
+    oleo = {field: _number(values[name]) for field, name in OLEO_PARAMETERS.items()}
+    preload = oleo["pneumatic_area"] * (oleo["air_pressure"] - ATMOSPHERIC_PRESSURE)
+    ramp = values["model.vertical_load"] == "ramp"
+    return {
+        **fields,
+        **oleo,
+        "orifice_coefficient": strut.orifice_coefficient(
+            *(_number(values[f"strut.{key}"]) for key in ORIFICE_KEYS)
+        ),
+        "strut_preload": preload,
+        "strut_start": 0.0 if ramp else -preload / fields["stop_stiffness"],
+    }
+
+
+#: The orifice's keys of [strut], in physics.strut.orifice_coefficient's order.
+ORIFICE_KEYS = ("oil_density", "hydraulic_area", "orifice_area", "discharge_coefficient")
+
 
 def model_from_values(values):
     """The :class:`LandingModel` of parameter values (:func:`parameter_values`), SI units.
@@ -179,6 +224,7 @@ def model_from_values(values):
             RADIUS_DYNAMIC if values["model.rolling_radius"] == "dynamic" else RADIUS_STATIC
         ),
         wear_slip_mode=WEAR_SLIP_MODES.index(values["model.wear_slip"]),
+        **strut_fields(values),
     )
     if model.load_mode == LOAD_TIRE:
         return two_mass_model(model, _number(values["aircraft.unsprung_mass"]))
