@@ -194,3 +194,17 @@ def landing(
         wheel_energy=0.5 * inertia(p) * (w1**2 - w0**2),
         drag_work=sol.y[-1, -1],
     )
+
+
+#: What the issues hold a new model's landing to against this oracle.
+HELD = ("wear", "peak_load", "spinup_time")
+
+
+def assert_agrees(ours, reference, keys=HELD, rel_tol=1e-6):
+    """Each of ``keys`` of a landing's summary within ``rel_tol`` of the oracle's."""
+    for key in keys:
+        assert math.isclose(ours[key], reference[key], rel_tol=rel_tol, abs_tol=1e-12), (
+            key,
+            ours[key],
+            reference[key],
+        )

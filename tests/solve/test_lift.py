@@ -12,7 +12,7 @@ from spinup_cli.config.load import parse_config
 from spinup_cli.orchestration import sweep
 from spinup_cli.solve.landing import run_landing
 
-from oracle import B747
+from oracle import B747, assert_agrees
 from oracle import landing as oracle_landing
 
 TIGHT = "[solver]\nrtol = 1e-11\natol = 1e-11\nmax_step = 1e-4\n"
@@ -32,12 +32,7 @@ def test_a_lifted_landing_agrees_with_dop853(lift, s0, vertical_load):
     ours = run_landing(_config(lift, vertical_load), slip_ratio=s0).summary
     assert ours["status"] == "ok"
     ref = oracle_landing(s0, 75.6, 2.0, vertical_load=vertical_load, p={**B747, "KL": lift})
-    for key in ("wear", "peak_load", "spinup_time"):
-        assert math.isclose(ours[key], ref[key], rel_tol=1e-6, abs_tol=1e-12), (
-            key,
-            ours[key],
-            ref[key],
-        )
+    assert_agrees(ours, ref)
 
 
 def test_with_the_weight_lifted_the_strut_peaks_as_the_free_oscillator_does():

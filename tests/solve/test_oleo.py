@@ -13,7 +13,7 @@ from spinup_cli.config.load import parse_config
 from spinup_cli.orchestration import sweep
 from spinup_cli.solve.landing import run_landing
 
-from oracle import B747, P_ATM
+from oracle import B747, P_ATM, assert_agrees
 from oracle import landing as oracle_landing
 
 # A test's strut for the baseline 747-400's four main struts together, not a
@@ -60,12 +60,7 @@ def test_the_oleo_agrees_with_dop853(vertical_load, s0, lift, sink):
     assert ours["status"] == "ok"
     p = {**B747, "KL": lift, "oleo": STRUT}
     ref = oracle_landing(s0, 75.6, sink, vertical_load=vertical_load, p=p)
-    for key in ("wear", "peak_load", "spinup_time"):
-        assert math.isclose(ours[key], ref[key], rel_tol=1e-6, abs_tol=1e-12), (
-            key,
-            ours[key],
-            ref[key],
-        )
+    assert_agrees(ours, ref)
 
 
 def test_the_lifted_landing_tops_the_strut_out_and_lifts_the_tires():
