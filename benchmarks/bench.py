@@ -482,7 +482,7 @@ def main():
         f"every lane over one mass for the grid: {campaign_lanes / fixed_mass:.3f}x per "
         f"landing ({campaign_steps:.0f} steps a landing; the same passes)",
         f"- the grid of one mass on the oleo-pneumatic strut (its air spring's power "
-        f"keeps the stage loop from vectorising) over the linear strut: "
+        f"is a call to libm's pow for every lane and stage) over the linear strut: "
         f"{oleo / fixed_mass:.3f}x per landing ({oleo_steps:.0f} steps a landing; the "
         "same passes)",
         *(
