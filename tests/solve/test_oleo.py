@@ -104,6 +104,32 @@ def test_an_undamped_drop_keeps_its_energy(lift):
     )
 
 
+@pytest.mark.parametrize("lift", [0.5, 1.0])
+def test_an_undamped_drop_keeps_its_energy_over_the_run(lift):
+    """No orifice: at every accepted step of the one-mass gear, ½ m ż² − m g
+    (1 − K_L) s plus what the strut stores (the top stop's F_0 s + ½ k_stop s²
+    below full extension, the air spring's work above it) is its value at
+    touchdown, to 1e-6 of the sink's kinetic energy. Below the stop's unloaded
+    point the aircraft is off the ground (docs/model.md), and the strut stores
+    nothing more."""
+    strut = {**STRUT, "Cd": 1e30}
+    m, g, w = B747["m"], B747["g"], 2.0
+    preload, k = strut["Aa"] * (strut["pa0"] - P_ATM), strut["k_stop"]
+    h = run_landing(_config("gear", lift, strut), sink_rate=w, history=True).history
+    s = h["strut_compression"].to_numpy()
+    rate = h["strut_velocity"].to_numpy()
+    on_stop = np.maximum(s, -preload / k)
+    stored = np.where(
+        s < 0.0,
+        preload * on_stop + 0.5 * k * on_stop**2,
+        [_air_energy(x, strut) for x in np.maximum(s, 0.0)],
+    )
+    energy = 0.5 * m * rate**2 - m * g * (1.0 - lift) * s + stored
+    drift = np.abs(energy - energy[0]).max()
+    assert drift <= 1e-6 * 0.5 * m * w * w, drift / (0.5 * m * w * w)
+    assert len(s) > 1000 and s.max() > 0.3  # the run was a drop, recorded step by step
+
+
 def test_a_landing_past_the_stroke_is_marked_bottomed():
     hard = run_landing(_config("tire"), sink_rate=6.0).summary
     soft = run_landing(_config("tire"), sink_rate=2.0).summary
