@@ -1,6 +1,7 @@
 """Helpers for tests that run `spinup`'s commands: in this process (click's
 CliRunner), or as processes they start, watch and kill."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -18,7 +19,24 @@ def invoke(*args, env=None):
 
 
 def spinup(*args, **kwargs):
-    return subprocess.Popen([sys.executable, "-m", "spinup_cli", *map(str, args)], **kwargs)
+    # Python's fault handler in the child: SIGABRT then prints every thread's
+    # stack before the process dies (stacks_of), for a test that finds it hung.
+    env = {**(kwargs.pop("env", None) or os.environ), "PYTHONFAULTHANDLER": "1"}
+    return subprocess.Popen(
+        [sys.executable, "-m", "spinup_cli", *map(str, args)], env=env, **kwargs
+    )
+
+
+def stacks_of(proc):
+    """Abort ``proc`` (started by :func:`spinup`) and its child processes, and
+    return what they printed: each thread's stack, where its stderr is a pipe."""
+    for pid in [*children(proc.pid), proc.pid]:
+        try:
+            os.kill(pid, signal.SIGABRT)
+        except ProcessLookupError:
+            pass
+    _, err = proc.communicate(timeout=30)
+    return err.decode(errors="replace") if isinstance(err, bytes) else (err or "")
 
 
 def wait_for_chunks(folder, count, proc, timeout=120):

@@ -4,9 +4,10 @@ import errno
 import os
 import resource
 import signal
+import subprocess
 import time
 
-from processes import invoke
+from processes import invoke, stacks_of
 
 SMALL = """
 [solver]
@@ -60,7 +61,11 @@ def stopped_within(proc, signum, settle=3.0):
     assert proc.poll() is None, "it ended before it could be interrupted"
     sent = time.monotonic()
     proc.send_signal(signum)
-    _, err = proc.communicate(timeout=60)
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        stacks = stacks_of(proc)
+        raise AssertionError(f"still running 60 s after signal {signum}:\n{stacks}") from None
     return time.monotonic() - sent, err
 
 
