@@ -11,9 +11,9 @@ from .rhs import (
     UNSPRUNG,
     UNSPRUNG_RATE,
     contact,
-    oleo_strut,
 )
 from .tableau import DENSE
+from .types import STRUT_OLEO
 
 
 @llvm_inline
@@ -54,7 +54,7 @@ def contact_at(z, zdot, omega, bristle, zu, zudot, speed, p, unsprung):
     """
     per_speed = 1.0 / speed
     state = (z, zdot, omega, bristle, zu, zudot, speed, per_speed, p, unsprung)
-    if oleo_strut(p):
+    if p.strut_mode == STRUT_OLEO:
         return contact(*state, OLEO_STRUT)
     return contact(*state, LINEAR_STRUT)
 

@@ -12,7 +12,7 @@ rows (UNSPRUNG).
 
 from ..physics import energy, friction, gear, strut, tire, wear, wheel
 from ._jit import inline, llvm_inline
-from .types import LOAD_GEAR, LOAD_RAMP, RADIUS_DYNAMIC, STRUT_OLEO, TwoMassModel
+from .types import LOAD_GEAR, LOAD_RAMP, RADIUS_DYNAMIC, TwoMassModel
 
 Z, ZDOT, OMEGA, BRISTLE, WEAR, FRICTION_ENERGY, UNSPRUNG, UNSPRUNG_RATE = range(8)
 STATE_SIZE = 8
@@ -41,13 +41,6 @@ friction_coefficient = llvm_inline(friction.friction_coefficient)
 wheel_acceleration = llvm_inline(wheel.wheel_acceleration)
 wear_rate = llvm_inline(wear.wear_rate)
 friction_power = llvm_inline(energy.friction_power)
-
-
-@llvm_inline
-def oleo_strut(p):
-    """Whether ``p``'s strut is the oleo-pneumatic one (``strut_mode``), in
-    compiled code."""
-    return p.strut_mode == STRUT_OLEO
 
 
 def two_mass(p):
