@@ -208,9 +208,8 @@ def _build(path, name=MODULE, model=None):
     from .batch import points_kernel
     from .types import LandingModel, SolverSettings, solver_table
 
-    switches = 4  # load_mode, radius_mode, wear_slip_mode, strut_mode: ints, last
-    floats = len(LandingModel._fields) - switches
-    model = LandingModel(*[0.0] * floats, *[0] * switches) if model is None else model
+    if model is None:  # of the field types LandingModel declares: the switches are ints
+        model = LandingModel(*(kind() for kind in LandingModel.__annotations__.values()))
     kernel = points_kernel(model)
 
     def exported(p, solvers, solver_of, speeds, sinks, omega0s, real_out, int_out, width, abort):

@@ -9,8 +9,6 @@ springs of ``stop_stiffness`` [N/m]: the rigid link of the model, regularised
 so that an explicit integrator crosses it (docs/model.md gives its error).
 """
 
-import math
-
 #: The standard atmosphere's pressure at sea level [Pa] (ISO 2533:1975): the
 #: air spring's gauge reference, passed into the kernels as a model field.
 ATMOSPHERIC_PRESSURE = 101325.0
@@ -58,20 +56,3 @@ def oleo_force(stroke, rate, air, orifice, preload, stop_stiffness, max_stroke):
     else:
         spring = air
     return spring + orifice * rate * abs(rate)
-
-
-def air_spring_energy(stroke, area, pressure, volume, exponent, atmospheric):
-    """``∫_0^s F_a ds'`` [J]: the work that compresses the air spring from full
-    extension to stroke s [m] (arguments as :func:`air_spring_force`), net of
-    the atmosphere's ``p_atm A_a s``."""
-    compressed = volume - area * stroke
-    if exponent == 1.0:
-        gas = -pressure * volume * math.log(compressed / volume)
-    else:
-        gas = (
-            pressure
-            * volume**exponent
-            * (compressed ** (1.0 - exponent) - volume ** (1.0 - exponent))
-            / (exponent - 1.0)
-        )
-    return gas - atmospheric * area * stroke
